@@ -199,12 +199,17 @@ def streaming_numbers(model: Any, runs: int, rng: np.random.Generator, workdir: 
             out[f"max_abs_onnx_fused_window_b{batch}"] = float(np.abs(s_fused.run(None, feeds_w)[0] - ref).max())
             upd_run, upd_iob = OrtStream(ss, step, batch, iobinding=False), OrtStream(ss, step, batch, iobinding=True)
             n_onnx = 10 * n  # cheap calls: many repeats, taken in bursts alternating between the candidates
-            t = _interleaved_medians({
+            candidates = {
                 "w": lambda: sw.run(None, feeds_w), "u": lambda: upd_run.push(xn_np),
                 "wb": _window_iobinding(sw, xw_np, model.config.out_dim),
                 "wsb": _window_iobinding(s_static, xw_np, model.config.out_dim),
                 "wfb": _window_iobinding(s_fused, xw_np, model.config.out_dim),
-                "ub": lambda: upd_iob.push(xn_np)}, n_onnx)
+                "ub": lambda: upd_iob.push(xn_np)}
+            if batch == 1:  # the compiled CPU runtime (numba), batch 1 only
+                candidates.update(_cpu_runtime_calls(model, xw_np[0], xn_np[0]))
+            t = _interleaved_medians(candidates, n_onnx)
+            if batch == 1:
+                out["cpu"] = _cpu_runtime_numbers(model, t, xs[0].numpy())
             (ow, ow_min), (os_, os_min), (owb, owb_min), (osb, osb_min) = t["w"], t["u"], t["wb"], t["ub"]
             if batch == 1:
                 frames = xs[:1].numpy()
@@ -230,6 +235,44 @@ def streaming_numbers(model: Any, runs: int, rng: np.random.Generator, workdir: 
     finally:
         torch.set_num_threads(prev_threads)
     return out
+
+
+def _cpu_runtime_calls(model: Any, window: np.ndarray, frames: np.ndarray) -> dict[str, Callable[[], Any]]:
+    """Timed calls of the compiled runtime (``lionet_cpu``): one window, one streaming update."""
+    from train.models.lionet_cpu import LIONetCPU
+
+    net = LIONetCPU(model)
+    stream = net.stream(WINDOW, STRIDE)
+    out = np.empty(model.config.out_dim, np.float32)
+    window, frames = np.ascontiguousarray(window), np.ascontiguousarray(frames)
+    net.window(window, out), stream.push(frames)  # compile (or load the cache) before timing
+    return {"cw": lambda: net.window(window, out), "cu": lambda: stream.push(frames)}
+
+
+def _cpu_runtime_numbers(model: Any, t: dict[str, tuple[float, float]], stream_frames: np.ndarray) -> dict[str, Any]:
+    """Medians/minima of the compiled runtime against the best ONNX window, and its parity over a stream."""
+    import torch
+
+    from train.models.lionet_cpu import LIONetCPU
+
+    net = LIONetCPU(model)
+    st = net.stream(WINDOW, STRIDE)
+    err_stream = err_window = 0.0
+    with torch.no_grad():
+        for i in range(len(stream_frames) // STRIDE):
+            y = st.push(stream_frames[i * STRIDE:(i + 1) * STRIDE])
+            if st.ready:
+                e = (i + 1) * STRIDE
+                w = stream_frames[e - WINDOW:e]
+                ref = model(torch.from_numpy(w[None]))[0].numpy()
+                err_stream = max(err_stream, float(np.abs(y - ref).max()))
+                err_window = max(err_window, float(np.abs(net.window(w) - ref).max()))
+    (cw, cw_min), (cu, cu_min), fw = t["cw"], t["cu"], t["wfb"][0]
+    return {"window_us": cw * 1e6, "update_us": cu * 1e6, "window_min_us": cw_min * 1e6, "update_min_us": cu_min * 1e6,
+            "ratio": cw / cu, "min_ratio": cw_min / cu_min, "best_window_us": min(cw, fw) * 1e6,
+            "ratio_vs_best_window": min(cw, fw) / cu, "evaluations_update": st.plan.evaluations,
+            "evaluations_window": 2 ** model.config.layers - 1,
+            "max_abs_stream_vs_window": err_stream, "max_abs_window_vs_torch": err_window}
 
 
 def _window_iobinding(session: Any, x: np.ndarray, out_dim: int) -> Callable[[], Any]:
@@ -403,6 +446,20 @@ def markdown(result: dict[str, Any]) -> str:
                                  f"{t['onnx_iob_fused_ratio']:.1f} | {t['onnx_iob_fused_min_ratio']:.1f} | "
                                  f"{s['onnx_update_ops']} / {s['onnx_window_ops']} / {s['onnx_static_window_ops']} / "
                                  f"{s['onnx_fused_window_ops']} | {s[f'max_abs_onnx_fused_window_{b}']:.1e} |")
+        cpu = [(label, s["cpu"]) for label, s in stream if "cpu" in s]
+        if cpu:
+            lines += ["", "Compiled CPU runtime (`train/models/lionet_cpu.py`, numba kernels calling BLAS; batch 1, single "
+                      "thread, medians, min in brackets; timed interleaved with the ONNX Runtime calls above). Ratio = window / "
+                      "update; the best window is the faster of this runtime's window and ONNX Runtime's fused window graph.", "",
+                      "| Model | block evaluations update / window | update (us) | window (us) | ratio | ratio on minima | "
+                      "best window (us) | ratio to the best window | max abs stream - window | max abs window - PyTorch |",
+                      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+            for label, c in cpu:
+                lines.append(f"| {label} | {c['evaluations_update']} / {c['evaluations_window']} | "
+                             f"{c['update_us']:.1f} ({c['update_min_us']:.1f}) | {c['window_us']:.1f} ({c['window_min_us']:.1f}) | "
+                             f"{c['ratio']:.1f} | {c['min_ratio']:.1f} | {c['best_window_us']:.1f} | "
+                             f"{c['ratio_vs_best_window']:.1f} | {c['max_abs_stream_vs_window']:.1e} | "
+                             f"{c['max_abs_window_vs_torch']:.1e} |")
     m = result["machine"]
     head = [f"Machine: {m['processor']}, {m['platform']}; torch {m['torch']}, onnxruntime {m['onnxruntime']}.",
             f"Latency: {result['settings']['latency']}. Training: {result['settings']['train']}.", ""]
