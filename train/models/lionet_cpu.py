@@ -75,14 +75,14 @@ def _exp_neg(a: np.float32) -> np.float32:
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", boundscheck=False, fastmath={"contract", "arcp"})
-def _gates(acc: np.ndarray, z: np.ndarray) -> None:
-    """z (n, C) = tanh(acc[:, :C]) * sigmoid(acc[:, C:]) (float32; no nnan/ninf assumptions)."""
+def _gates(acc: np.ndarray, b: np.ndarray, z: np.ndarray) -> None:
+    """z (n, C) = tanh(acc[:, :C] + b[:C]) * sigmoid(acc[:, C:] + b[C:]) (float32; no nnan/ninf assumptions)."""
     n, c = z.shape
     one = np.float32(1.0)
     for r in range(n):
         for o in range(c):
-            f = acc[r, o]
-            g = acc[r, c + o]
+            f = acc[r, o] + b[o]
+            g = acc[r, c + o] + b[c + o]
             e = _exp_neg(np.float32(2.0) * abs(f))
             t = (one - e) / (one + e)
             t = t if f >= 0 else -t
@@ -117,47 +117,85 @@ def _affine(x: np.ndarray, w: np.ndarray, b: np.ndarray, out: np.ndarray, tmp: n
 
 
 @numba.njit(**_NJIT)
-def _block(taps: np.ndarray, w_g: np.ndarray, b_g: np.ndarray, acc: np.ndarray, tmp: np.ndarray,
+def _block(taps: np.ndarray, w_g: np.ndarray, b_g: np.ndarray, acc: np.ndarray,
            z: np.ndarray) -> None:
     """Gated activations z (n, C) of n tree nodes from their taps (n, 2C) = [left (t - d) | right (t)].
 
     ``w_g`` (2C, 2C): rows 0..C-1 read the left tap, C..2C-1 the right tap; columns 0..C-1 the
-    filter, C..2C-1 the gate. ``acc`` (>= n, 2C) and ``tmp`` (>= n * 2C,) are scratch.
+    filter, C..2C-1 the gate. ``acc`` (>= n, 2C) is scratch.
     """
     n = taps.shape[0]
-    acc[:n] = 0.0
-    _affine(taps, w_g, b_g, acc[:n], tmp)
-    _gates(acc[:n], z[:n])
+    if n >= _GEMM_ROWS:
+        np.dot(taps, w_g, acc[:n])
+    else:
+        for r in range(n):
+            np.dot(taps[r], w_g, acc[r])
+    _gates(acc[:n], b_g, z[:n])
 
 
 @numba.njit(**_NJIT)
 def _head(zroot: np.ndarray, w_skip: np.ndarray, b_skip: np.ndarray, w_post: np.ndarray, b_post: np.ndarray,
           w_head: np.ndarray, b_head: np.ndarray, out: np.ndarray) -> None:
-    """out = head(relu(post(relu(sum_k skip_k(zroot[k]))))); zroot (L, C), w_skip (L, C, C)."""
+    """out = head(relu(post(relu(sum_k skip_k(zroot[k]))))); zroot (L, C), w_skip (L C, C) stacked, b_skip summed."""
     n_layers, c = zroot.shape
-    s = np.zeros((1, c), np.float32)
-    tmp = np.empty(max(c, w_head.shape[1]), np.float32)
-    for k in range(n_layers):
-        _affine(zroot[k:k + 1], w_skip[k], b_skip[k], s, tmp)
-    s = np.maximum(s, np.float32(0.0))
-    p = np.zeros((1, c), np.float32)
-    _affine(s, w_post, b_post, p, tmp)
-    p = np.maximum(p, np.float32(0.0))
-    y = np.zeros((1, w_head.shape[1]), np.float32)
-    _affine(p, w_head, b_head, y, tmp)
-    out[:] = y[0]
+    buf = np.empty(3 * c, np.float32)
+    s, p = buf[:c], buf[c:2 * c]
+    np.dot(zroot.reshape(n_layers * c), w_skip, s)
+    for o in range(c):
+        s[o] = max(s[o] + b_skip[o], np.float32(0.0))
+    np.dot(s, w_post, p)
+    for o in range(c):
+        p[o] = max(p[o] + b_post[o], np.float32(0.0))
+    for o in range(out.shape[0]):
+        out[o] = b_head[o]
+    for i in range(c):
+        for o in range(out.shape[0]):
+            out[o] += p[i] * w_head[i, o]
 
 
 @numba.njit(**_NJIT)
-def _window(x: np.ndarray, w_in: np.ndarray, b_in: np.ndarray, w_g: np.ndarray, b_g: np.ndarray,
-            w_res: np.ndarray, b_res: np.ndarray, w_skip: np.ndarray, b_skip: np.ndarray,
-            w_post: np.ndarray, b_post: np.ndarray, w_head: np.ndarray, b_head: np.ndarray,
-            out: np.ndarray) -> None:
+def _views(wflat: np.ndarray, dims: np.ndarray) -> tuple:
+    """The weight arrays as views of the flat float32 buffer (layout: :meth:`LIONetCPU.pack`).
+
+    dims: (C_in, C, L, out_dim). One flat buffer instead of 12 arrays: a Python-to-numba call
+    costs about 0.1 us per array argument.
+    """
+    cin, c, n_layers, n_out = dims[0], dims[1], dims[2], dims[3]
+    n_res = max(n_layers - 1, 1)
+    shapes = ((cin, c), (1, c), (n_layers * 2 * c, 2 * c), (n_layers, 2 * c), (n_res * c, c), (n_res, c),
+              (n_layers * c, c), (1, c), (c, c), (1, c), (c, n_out), (1, n_out))
+    out = []
+    o = 0
+    for r, k in shapes:
+        out.append(wflat[o:o + r * k].reshape(r, k))
+        o += r * k
+    w_in, b_in, w_g, b_g, w_res, b_res, w_skip, b_skip, w_post, b_post, w_head, b_head = out
+    return (w_in, b_in[0], w_g.reshape(n_layers, 2 * c, 2 * c), b_g, w_res.reshape(n_res, c, c), b_res, w_skip,
+            b_skip[0], w_post, b_post[0], w_head, b_head[0])
+
+
+@numba.njit(**_NJIT)
+def _input_conv(x: np.ndarray, w_in: np.ndarray, b_in: np.ndarray, out: np.ndarray) -> None:
+    """out (n, C) = x (n, C_in) @ w_in + b_in by loops (C_in is small: 6)."""
+    n, cin = x.shape
+    c = w_in.shape[1]
+    for r in range(n):
+        for o in range(c):
+            out[r, o] = b_in[o]
+        for i in range(cin):
+            a = x[r, i]
+            for o in range(c):
+                out[r, o] += a * w_in[i, o]
+
+
+@numba.njit(**_NJIT)
+def _window(x: np.ndarray, wflat: np.ndarray, dims: np.ndarray, out: np.ndarray) -> None:
     """One window x (T, C_in) -> out (out_dim,): the tree of ``LIONet.forward``.
 
     Level k's nodes are adjacent pairs of level k-1's outputs, so the taps of all of them are
     level k-1's (n, C) array read as (n/2, 2C): one sgemm per level while rows are many.
     """
+    w_in, b_in, w_g, b_g, w_res, b_res, w_skip, b_skip, w_post, b_post, w_head, b_head = _views(wflat, dims)
     n_layers = w_g.shape[0]
     c = w_in.shape[1]
     n = 2 ** n_layers
@@ -165,14 +203,14 @@ def _window(x: np.ndarray, w_in: np.ndarray, b_in: np.ndarray, w_g: np.ndarray, 
     pad = max(n - t, 0)
     h = np.zeros((n, c), np.float32)
     tmp = np.empty(n * 2 * c, np.float32)
-    _affine(np.ascontiguousarray(x[max(t - n, 0):]), w_in, b_in, h[pad:], tmp)
+    _input_conv(x[max(t - n, 0):], w_in, b_in, h[pad:])
     acc = np.empty((n // 2, 2 * c), np.float32)
     z = np.empty((n // 2, c), np.float32)
     zroot = np.empty((n_layers, c), np.float32)
     for k in range(n_layers):
         m = h.shape[0] // 2
         taps = h.reshape(m, 2 * c)
-        _block(taps, w_g[k], b_g[k], acc, tmp, z)
+        _block(taps, w_g[k], b_g[k], acc, z)
         zroot[k] = z[m - 1]
         if k == n_layers - 1:
             break
@@ -183,37 +221,47 @@ def _window(x: np.ndarray, w_in: np.ndarray, b_in: np.ndarray, w_g: np.ndarray, 
     _head(zroot, w_skip, b_skip, w_post, b_post, w_head, b_head, out)
 
 
+#: Layout of the stream's int64 array: clock (stream position of the newest frame), the dims
+#: (C_in, C, L, out_dim), n_dense, n_cross, then dense_ptr (L + 1), dense_off, cross (n_cross x 6).
+_I_CLOCK, _I_DIMS, _I_NDENSE, _I_NCROSS, _I_PLAN = 0, 1, 5, 6, 7
+
+
 @numba.njit(**_NJIT)
-def _update(frames: np.ndarray, ring: np.ndarray, clock: np.ndarray, w_in: np.ndarray, b_in: np.ndarray,
-            w_g: np.ndarray, b_g: np.ndarray, w_res: np.ndarray, b_res: np.ndarray, w_skip: np.ndarray,
-            b_skip: np.ndarray, w_post: np.ndarray, b_post: np.ndarray, w_head: np.ndarray, b_head: np.ndarray,
-            dense_off: np.ndarray, dense_ptr: np.ndarray, cross: np.ndarray, out: np.ndarray) -> None:
+def _update(frames: np.ndarray, wflat: np.ndarray, ring: np.ndarray, ints: np.ndarray, out: np.ndarray) -> None:
     """Push frames (stride, C_in) into the stream state and write the newest window's output.
 
     ring (L, R, C): block k's output (k = 0: the input convolution) at stream position p in slot
-    p mod R. clock[0]: stream position of the newest frame. dense_off[dense_ptr[k]:dense_ptr[k+1]]:
+    p mod R. ints: clock, dims and plan (layout above). dense_off[dense_ptr[k]:dense_ptr[k+1]]:
     offsets (frames back from the newest) of block k+1's dense nodes evaluated this update.
-    cross (n, 6) int: block (1-based), window offset q, left source, left index, right source,
+    cross (n, 6): block (1-based), window offset q, left source, left index, right source,
     right index (source 0 zero, 1 ring at offset index, 2 crossing node number index).
     """
+    w_in, b_in, w_g, b_g, w_res, b_res, w_skip, b_skip, w_post, b_post, w_head, b_head = \
+        _views(wflat, ints[_I_DIMS:_I_DIMS + 4])
     n_layers = w_g.shape[0]
+    n_dense, n_cross = ints[_I_NDENSE], ints[_I_NCROSS]
+    dense_ptr = ints[_I_PLAN:_I_PLAN + n_layers + 1]
+    dense_off = ints[_I_PLAN + n_layers + 1:_I_PLAN + n_layers + 1 + n_dense]
+    cross = ints[_I_PLAN + n_layers + 1 + n_dense:_I_PLAN + n_layers + 1 + n_dense + 6 * n_cross].reshape(n_cross, 6)
     stride = frames.shape[0]
-    r_len = ring.shape[1]
+    mask = ring.shape[1] - 1  # the ring length is a power of two: p & mask == p mod R, also for p < 0
     c = w_in.shape[1]
-    t = clock[0] + stride
-    clock[0] = t
+    t = ints[_I_CLOCK] + stride
+    ints[_I_CLOCK] = t
     rows = stride
     for k in range(n_layers):
         rows = max(rows, dense_ptr[k + 1] - dense_ptr[k])
-    taps = np.empty((rows, 2 * c), np.float32)
-    acc = np.empty((rows, 2 * c), np.float32)
-    tmp = np.empty(rows * 2 * c, np.float32)
-    z = np.empty((rows, c), np.float32)
-    zroot = np.zeros((n_layers, c), np.float32)
-    h0 = np.zeros((stride, c), np.float32)
-    _affine(frames, w_in, b_in, h0, tmp)
+    scratch = np.empty(rows * 7 * c + (n_layers + max(n_cross, 1)) * c, np.float32)
+    taps = scratch[:rows * 2 * c].reshape(rows, 2 * c)
+    acc = scratch[rows * 2 * c:rows * 4 * c].reshape(rows, 2 * c)
+    tmp = scratch[rows * 4 * c:rows * 6 * c]
+    z = scratch[rows * 6 * c:rows * 7 * c].reshape(rows, c)
+    zroot = scratch[rows * 7 * c:rows * 7 * c + n_layers * c].reshape(n_layers, c)
+    hc = scratch[rows * 7 * c + n_layers * c:].reshape(max(n_cross, 1), c)
+    zroot[:] = 0.0
+    _input_conv(frames, w_in, b_in, acc[:stride, :c])
     for i in range(stride):
-        ring[0, (t - stride + 1 + i) % r_len] = h0[i]
+        ring[0, (t - stride + 1 + i) & mask] = acc[i, :c]
     for k in range(1, n_layers + 1):
         a, b = dense_ptr[k - 1], dense_ptr[k]
         m = b - a
@@ -222,22 +270,18 @@ def _update(frames: np.ndarray, ring: np.ndarray, clock: np.ndarray, w_in: np.nd
         d = 2 ** (k - 1)
         for j in range(m):
             p = t - dense_off[a + j]
-            taps[j, :c] = ring[k - 1, (p - d) % r_len]
-            taps[j, c:] = ring[k - 1, p % r_len]
-        _block(taps[:m], w_g[k - 1], b_g[k - 1], acc, tmp, z)
+            taps[j, :c] = ring[k - 1, (p - d) & mask]
+            taps[j, c:] = ring[k - 1, p & mask]
+        _block(taps[:m], w_g[k - 1], b_g[k - 1], acc, z)
         for j in range(m):
             if dense_off[a + j] == 0:
                 zroot[k - 1] = z[j]
         if k < n_layers:
             for j in range(m):
-                ring[k, (t - dense_off[a + j]) % r_len] = taps[j, c:]
-            for j in range(m):
-                slot = ring[k, (t - dense_off[a + j]) % r_len]
+                slot = ring[k, (t - dense_off[a + j]) & mask]
                 np.dot(z[j], w_res[k - 1], tmp[:c])
                 for o in range(c):
-                    slot[o] += tmp[o] + b_res[k - 1, o]
-    n_cross = cross.shape[0]
-    hc = np.zeros((max(n_cross, 1), c), np.float32)
+                    slot[o] = taps[j, c + o] + tmp[o] + b_res[k - 1, o]
     for i in range(n_cross):
         k = cross[i, 0]
         for side in range(2):
@@ -246,10 +290,10 @@ def _update(frames: np.ndarray, ring: np.ndarray, clock: np.ndarray, w_in: np.nd
             if src == 0:
                 taps[0, lo:lo + c] = 0.0
             elif src == 1:
-                taps[0, lo:lo + c] = ring[k - 1, (t - idx) % r_len]
+                taps[0, lo:lo + c] = ring[k - 1, (t - idx) & mask]
             else:
                 taps[0, lo:lo + c] = hc[idx]
-        _block(taps[:1], w_g[k - 1], b_g[k - 1], acc, tmp, z)
+        _block(taps[:1], w_g[k - 1], b_g[k - 1], acc, z)
         if cross[i, 1] == 0:
             zroot[k - 1] = z[0]
         if k < n_layers:
@@ -329,20 +373,26 @@ class LIONetCPU:
             res = [b for b in model.blocks if not b.last]
             self.w_res = np.stack([f32(b.out.weight[:c, :, 0].t()) for b in res] or [np.zeros((c, c), np.float32)])
             self.b_res = np.stack([f32(b.out.bias[:c]) for b in res] or [np.zeros(c, np.float32)])
-            self.w_skip = np.stack([f32(b.out.weight[-c:, :, 0].t()) for b in model.blocks])
-            self.b_skip = np.stack([f32(b.out.bias[-c:]) for b in model.blocks])
+            # The skip sum over blocks as one product: (L C, C) stacked weights, summed biases.
+            self.w_skip = np.concatenate([f32(b.out.weight[-c:, :, 0].t()) for b in model.blocks])
+            self.b_skip = f32(sum(b.out.bias[-c:] for b in model.blocks))
             self.w_post, self.b_post = f32(model.post.weight.t()), f32(model.post.bias)
             self.w_head, self.b_head = f32(model.head.weight.t()), f32(model.head.bias)
 
-    @property
-    def weights(self) -> tuple[np.ndarray, ...]:
-        return (self.w_in, self.b_in, self.w_g, self.b_g, self.w_res, self.b_res, self.w_skip, self.b_skip,
-                self.w_post, self.b_post, self.w_head, self.b_head)
+        c = self.config
+        self.dims = np.array([c.in_channels, c.filters, c.layers, c.out_dim], np.int64)
+        self.wflat = self.pack()
+
+    def pack(self) -> np.ndarray:
+        """All weights in one contiguous float32 buffer, in the order ``_views`` reads them."""
+        parts = (self.w_in, self.b_in, self.w_g, self.b_g, self.w_res, self.b_res, self.w_skip, self.b_skip,
+                 self.w_post, self.b_post, self.w_head, self.b_head)
+        return np.ascontiguousarray(np.concatenate([p.ravel() for p in parts]), dtype=np.float32)
 
     def window(self, x: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """(T, C_in) float32 window -> (out_dim,) output, as ``LIONet.forward`` on one window."""
         out = np.empty(self.config.out_dim, np.float32) if out is None else out
-        _window(np.ascontiguousarray(x, dtype=np.float32), *self.weights, out)
+        _window(np.ascontiguousarray(x, dtype=np.float32), self.wflat, self.dims, out)
         return out
 
     def stream(self, window: int = 200, stride: int = 10) -> LIONetCPUStream:
@@ -363,20 +413,20 @@ class LIONetCPUStream:
         self.net, self.window_frames, self.stride = net, window, stride
         self.plan = stream_plan(net.config.layers, window, stride)
         self.ring = np.zeros((net.config.layers, self.plan.ring, net.config.filters), np.float32)
-        self.clock = np.array([-1], np.int64)
+        p = self.plan
+        self.ints = np.concatenate([[-1], net.dims, [len(p.dense_off), len(p.cross)], p.dense_ptr, p.dense_off,
+                                    p.cross.ravel()]).astype(np.int64)
         self.out = np.empty(net.config.out_dim, np.float32)
-        self._args = (self.ring, self.clock, *net.weights, self.plan.dense_off, self.plan.dense_ptr, self.plan.cross,
-                      self.out)
 
     @property
     def ready(self) -> bool:
         """True once a whole window has been pushed."""
-        return int(self.clock[0]) + 1 >= self.window_frames
+        return int(self.ints[_I_CLOCK]) + 1 >= self.window_frames
 
     def push(self, frames: np.ndarray) -> np.ndarray:
         """frames (stride, C_in) float32 -> (out_dim,) output of the newest window (a view, overwritten next push)."""
         if frames.shape != (self.stride, self.net.config.in_channels) or frames.dtype != np.float32:
             raise ValueError(f"push expects float32 frames of shape ({self.stride}, {self.net.config.in_channels}), "
                              f"got {frames.dtype} {frames.shape}")
-        _update(frames, *self._args)
+        _update(frames, self.net.wflat, self.ring, self.ints, self.out)
         return self.out
