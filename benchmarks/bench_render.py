@@ -2,6 +2,11 @@
 kinematics choice: batched chain kinematics vs MuJoCo's mj_inverse per sample.
 
 Run: .venv/bin/python benchmarks/bench_render.py [--duration 60] [--repeats 3] [--attachment trolley]
+
+The per-sample loops of walkers, noise_models and simgen are numba kernels (``*/kernels.py``),
+compiled on first use and cached on disk (``__pycache__``; a cold cache costs about 30 s of
+compilation once); the warm-up sequence of each attachment loads them, so the timed sequences
+exclude start-up as the other imports and caches are.
 """
 from __future__ import annotations
 

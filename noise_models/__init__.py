@@ -1,4 +1,4 @@
-"""noise_models: MEMS noise and bias models of phone IMUs (pure numpy; a leaf package).
+"""noise_models: MEMS noise and bias models of phone IMUs (numpy, a few numba loops; a leaf package).
 
 Public API::
 

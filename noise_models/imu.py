@@ -69,22 +69,14 @@ def _check(name: str, a: np.ndarray | None, n: int) -> np.ndarray | None:
 
 def _resample_all(time_s: np.ndarray, new_t: np.ndarray, *arrays: np.ndarray | None) -> tuple[np.ndarray | None, ...]:
     """Linear interpolation of (T, 3) arrays from ``time_s`` to ``new_t`` (held at the ends, like
-    ``np.interp``), all columns at once; None stays None."""
-    idx = np.clip(np.searchsorted(time_s, new_t, side="right") - 1, 0, len(time_s) - 2)
-    w = np.clip((new_t - time_s[idx]) / (time_s[idx + 1] - time_s[idx]), 0.0, 1.0)[:, None]
-    present = [a for a in arrays if a is not None]
-    stacked = np.concatenate(present, axis=1)
-    lo = stacked[idx]
-    out = lo + w * (stacked[idx + 1] - lo)
-    res: list[np.ndarray | None] = []
-    i = 0
-    for a in arrays:
-        if a is None:
-            res.append(None)
-        else:
-            res.append(out[:, i:i + a.shape[1]])
-            i += a.shape[1]
-    return tuple(res)
+    ``np.interp``), compiled (:func:`noise_models.kernels.interp_weights`, ``interp_rows``); None
+    stays None."""
+    from noise_models.kernels import interp_rows, interp_weights   # (numba: imported on first use)
+
+    nt = np.ascontiguousarray(new_t, dtype=float)
+    idx, w = np.empty(len(nt), np.int64), np.empty(len(nt))
+    interp_weights(np.ascontiguousarray(time_s, dtype=float), nt, idx, w)
+    return tuple(None if a is None else interp_rows(a, idx, w, np.empty((len(nt), a.shape[1]))) for a in arrays)
 
 
 def apply_sensor(signal: np.ndarray, sensor: str, profile: DeviceProfile, selection: NoiseSelection,

@@ -53,24 +53,6 @@ def gauss_markov(rng: np.random.Generator, n: int, variance: float, tau_s: float
 Rngs = Union[np.random.Generator, Sequence[np.random.Generator]]
 
 
-def _gauss_markov_axes(rngs: Rngs, n: int, variance: float, tau_s: float, rate_hz: float, k: int) -> np.ndarray:
-    """(n, k): column j is :func:`gauss_markov` drawn from ``rngs[j]`` (same draws), one filter call for all;
-    ``rngs`` one Generator: its (k, n + 1) draws, row j for axis j (drive, then the start value)."""
-    phi = math.exp(-1.0 / (tau_s * rate_hz))
-    if isinstance(rngs, np.random.Generator):
-        d = rngs.standard_normal((k, n + 1))
-        drive, x0 = d[:, :n], d[:, n:]
-    else:
-        drive = np.empty((k, n))
-        x0 = np.empty((k, 1))
-        for j, r in enumerate(rngs):
-            drive[j] = r.standard_normal(n)
-            x0[j, 0] = r.standard_normal()
-    drive *= math.sqrt(variance * (1.0 - phi * phi))
-    out, _ = lfilter([1.0], [1.0, -phi], drive, axis=-1, zi=phi * math.sqrt(variance) * x0)
-    return out.T
-
-
 def flicker_taus(band_s: tuple[float, float] = FLICKER_BAND_S, per_decade: int = FLICKER_PER_DECADE) -> np.ndarray:
     """Correlation times (s) of the Gauss-Markov bank, log-spaced over ``band_s``."""
     lo, hi = band_s
@@ -113,15 +95,6 @@ def flicker_bank_variance(b: float, band_s: tuple[float, float] = FLICKER_BAND_S
 FLICKER_KNOTS_PER_TAU = 16
 
 
-def _upsample_linear(x: np.ndarray, factor: int, length: int) -> np.ndarray:
-    """Linear interpolation of knots ``x`` (m, k) spaced ``factor`` samples apart: the first ``length`` samples."""
-    if factor == 1:
-        return x[:length]
-    frac = (np.arange(factor) / factor)[None, :, None]
-    y = (x[:-1, None, :] + (x[1:] - x[:-1])[:, None, :] * frac).reshape(-1, x.shape[1])
-    return np.concatenate([y, x[-1:]], axis=0)[:length]
-
-
 def flicker_bank(rngs: Rngs, n: int, b: float, rate_hz: float,
                  band_s: tuple[float, float] = FLICKER_BAND_S, per_decade: int = FLICKER_PER_DECADE,
                  axes: int = 1) -> np.ndarray:
@@ -147,25 +120,34 @@ def flicker_bank(rngs: Rngs, n: int, b: float, rate_hz: float,
         c = float(tc) * rate_hz / FLICKER_KNOTS_PER_TAU
         s = 1 << max(0, int(math.floor(math.log2(c)))) if c >= 1.0 else 1
         steps.setdefault(min(s, top), []).append(float(tc))
-    # draw in a fixed order (ascending correlation time), axis by axis from its own generator
+    # draw in a fixed order (ascending correlation time), axis by axis from its own generator:
+    # process p's draws are its (k, m + 1) block (drive, then the start value), all blocks in one
+    # call per generator (the same numbers as one call per process)
+    from noise_models.kernels import gauss_markov_add, upsample_add   # (numba: imported on first use)
+
+    procs = [(s, tc, -(-(n - 1) // s) + 1) for s, tcs in sorted(steps.items()) for tc in tcs]
+    offs = np.cumsum([0] + [m + 1 for _, _, m in procs])
+    if isinstance(rngs, np.random.Generator):
+        flat = rngs.standard_normal(k * int(offs[-1]))
+        d = np.empty((k, int(offs[-1])))
+        for (_, _, m), o in zip(procs, offs):
+            d[:, o:o + m + 1] = flat[k * o:k * (o + m + 1)].reshape(k, m + 1)
+    else:
+        d = np.stack([r.standard_normal(int(offs[-1])) for r in rngs])
     levels: dict[int, np.ndarray] = {}
-    for s, tcs in sorted(steps.items()):
-        m = -(-(n - 1) // s) + 1
-        acc = np.zeros((m, k))
-        for tc in tcs:
-            acc += _gauss_markov_axes(rngs, m, q, tc, rate_hz / s, k)
-        levels[s] = acc
+    for (s, tc, m), o in zip(procs, offs):
+        acc = levels.get(s)
+        if acc is None:
+            acc = levels[s] = np.zeros((m, k))
+        phi = math.exp(-1.0 / (tc * (rate_hz / s)))
+        gauss_markov_add(d, int(o), m, phi, math.sqrt(q * (1.0 - phi * phi)), math.sqrt(q), acc)
     out: np.ndarray | None = None
     prev = 0
     for s in sorted(levels, reverse=True):  # coarse to fine
-        m = len(levels[s])
-        if out is None:
-            out = levels[s]
-        else:
-            out = _upsample_linear(out, prev // s, m) + levels[s]
+        out = levels[s] if out is None else upsample_add(out, prev // s, levels[s])
         prev = s
     assert out is not None
-    return _upsample_linear(out, prev, n)
+    return out if prev == 1 else upsample_add(out, prev, np.zeros((n, k)))
 
 
 def flicker(rng: np.random.Generator, n: int, b: float, rate_hz: float,

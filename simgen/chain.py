@@ -23,6 +23,9 @@ the state is updated in place in (3, T) / (3, 3, T) arrays through a few scratch
 temporary per product, no full-matrix products for the coordinate-axis hinges, which only mix
 two columns of R); cos/sin come from one tan of the half angle and are computed once per
 distinct angle column (the walker drives its three trunk segments with identical angles).
+Chains of free joints, offsets, fixed rotations and coordinate-axis hinges (every CMU humanoid
+chain) run these operations compiled instead, in cache-sized blocks of samples
+(:func:`simgen.kernels.chain_motion`, the same arithmetic; ``_COMPILED`` switches it off).
 """
 from __future__ import annotations
 
@@ -442,6 +445,55 @@ def _walk(plan: list[list[tuple]], st: _State, qp: _Columns, qv: _Columns | None
         _apply(st, ops, qp, qv, qa, trig)
 
 
+#: operations :func:`_compiled_motion` runs (all a CMU humanoid chain needs); others: the numpy walk
+_KERNEL_OPS = {"free": 0, "offset": 1, "rotate": 2, "axis_hinge": 3}
+#: whether :meth:`BodyChain.motion` uses the compiled kernel where it can (tests switch it off
+#: to compare with the numpy walk)
+_COMPILED = True
+
+
+def _compiled_motion(plan: list[list[tuple]], qp: _Columns, qv: _Columns | None, qa: _Columns | None, T: int,
+                     contiguous: bool) -> FrameMotion:
+    """:meth:`BodyChain.motion` by :func:`simgen.kernels.chain_motion` (in cache-sized blocks
+    of samples); cos/sin of the hinge angles from one tan of the half angle per distinct angle
+    column, as :class:`_Trig`. Without ``qv``, ``qa``: the poses only (as :meth:`BodyChain.pose`;
+    the rate fields None)."""
+    rates = qv is not None and qa is not None
+    from simgen.kernels import chain_motion, half_angle_cos_sin   # (numba: imported on first use)
+
+    ops = [op for step in plan for op in step]
+    kinds = np.array([_KERNEL_OPS[op[0]] for op in ops], np.int64)
+    iargs = np.zeros((len(ops), 4), np.int64)
+    fargs = np.zeros((len(ops), 9))
+    keys: dict[int, int] = {}
+    for n, op in enumerate(ops):
+        if op[0] == "axis_hinge":
+            key = qp.canon(op[1])
+            iargs[n] = (keys.setdefault(key, len(keys)), _row(qv, op[2]) if rates else 0, op[3], int(op[4]))
+        elif op[0] == "free":
+            iargs[n, :2] = (_row(qp, op[1]), _row(qv, op[2]) if rates else 0)
+        elif op[0] == "offset":
+            fargs[n, :3] = op[1]
+        else:
+            fargs[n] = np.asarray(op[1], float).ravel()
+    cos, sin = np.empty((max(len(keys), 1), T)), np.empty((max(len(keys), 1), T))
+    half_angle_cos_sin(qp.block, np.array([_row(qp, k) for k in keys], np.int64), cos, sin)
+    R = np.empty((3, 3, T))
+    p, v, a, w, al = np.empty((5, 3, T)) if rates else (np.empty((3, T)), *[np.empty((3, 0))] * 4)
+    chain_motion(kinds, iargs, fargs, qp.block, qv.block if rates else qp.block, qa.block if rates else qp.block,
+                 cos, sin, rates, R, p, v, a, w, al)
+    rot = R.transpose(2, 0, 1)
+    rot = np.ascontiguousarray(rot) if contiguous else rot
+    if not rates:
+        return FrameMotion(p.T, rot, None, None, None, None)
+    return FrameMotion(p.T, rot, v.T, a.T, w.T, al.T)
+
+
+def _row(cols: _Columns, c: int) -> int:
+    """The row of ``cols.block`` holding column ``c``."""
+    return c if cols.row is None else cols.row[c]
+
+
 def _body_path(model, body: str | int) -> list[int]:
     """Body ids from the root's child down to ``body``."""
     import mujoco
@@ -508,6 +560,8 @@ class BodyChain:
         ``contiguous=False``: ``rot`` may be a strided view (saves a copy for a caller that only reads it)."""
         plan = self.plan
         qp, qv, qa = _gather(plan, qpos, qvel, qacc) if columns is None else columns
+        if _COMPILED and all(op[0] in _KERNEL_OPS for ops in plan for op in ops):
+            return _compiled_motion(plan, qp, qv, qa, qpos.shape[0], contiguous)
         st = _State(qpos.shape[0], False, _starts_free(plan))
         _walk(plan, st, qp, qv, qa, _Trig(qp))
         return st.frame_motion(contiguous)
@@ -517,6 +571,9 @@ class BodyChain:
         poses of :meth:`motion`, without computing velocities and accelerations."""
         plan = self.plan
         qp, _, _ = _gather(plan, qpos, None, None)
+        if _COMPILED and all(op[0] in _KERNEL_OPS for ops in plan for op in ops):
+            fm = _compiled_motion(plan, qp, None, None, qpos.shape[0], True)
+            return fm.pos_m, fm.rot
         st = _State(qpos.shape[0], True, _starts_free(plan))
         _walk(plan, st, qp, None, None, _Trig(qp))
         fm = st.frame_motion()

@@ -19,7 +19,7 @@ import functools
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import firwin, kaiserord, upfirdn
+from scipy.signal import firwin, kaiserord
 
 from simgen.schema.errors import ConfigError
 
@@ -84,7 +84,8 @@ def _filter_rows(rows: list[np.ndarray], aa: AntiAlias) -> np.ndarray:
     """Anti-alias and decimate time series given as (C_i, T) row blocks: (sum C_i, ceil(T/M)).
 
     The rows are copied once into a contiguous padded buffer (leading zeros, point-reflected ends)
-    and filtered along it; upfirdn evaluates the FIR only at the kept samples (polyphase).
+    and filtered along it; the FIR is evaluated only at the kept samples (polyphase,
+    :func:`simgen.kernels.fir_decimate`).
     """
     M = aa.factor
     T = rows[0].shape[1]
@@ -92,7 +93,7 @@ def _filter_rows(rows: list[np.ndarray], aa: AntiAlias) -> np.ndarray:
     if T <= L:
         raise ConfigError(f"decimate: need more than {L} input samples for this anti-alias filter, got {T}")
     # output i is centred on input i*M, i.e. full-convolution index i*M + 2L (group delay compensated);
-    # r leading zeros make that index a multiple of M so that upfirdn's down-sampling lands on it
+    # r leading zeros make that index a multiple of M (a polyphase down-sampling's phase 0)
     r = (-2 * L) % M
     C = sum(len(b) for b in rows)
     buf = np.empty((C, r + T + 2 * L))
@@ -109,9 +110,11 @@ def _filter_rows(rows: list[np.ndarray], aa: AntiAlias) -> np.ndarray:
     tail = buf[:, r + L + T:]
     tail[:] = x[:, -2:-L - 2:-1]
     np.subtract(2.0 * x[:, -1:], tail, out=tail)
-    y = upfirdn(aa.taps, buf, up=1, down=M, axis=-1)
-    first = (2 * L + r) // M
-    return y[:, first:first + (T + M - 1) // M]
+    from simgen.kernels import fir_decimate   # (numba: imported on first use)
+
+    # output i: the full convolution at index r + 2L + i M (as upfirdn's down-sampling would keep)
+    n_out = (T + M - 1) // M
+    return fir_decimate(np.asarray(aa.taps, float), buf, r + 2 * L, M, n_out, np.empty((C, n_out)))
 
 
 def decimate(x: np.ndarray, aa: AntiAlias) -> np.ndarray:

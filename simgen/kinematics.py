@@ -57,10 +57,19 @@ def quat_conj(q: np.ndarray) -> np.ndarray:
     return q * np.array([1.0, -1.0, -1.0, -1.0])
 
 
+#: series at least this long are rotated by :func:`simgen.kernels.quat_rotate_rows` (the same
+#: arithmetic); shorter ones and other shapes by numpy
+_ROWS_COMPILED = 64
+
+
 def _rotate(q: np.ndarray, v: np.ndarray, sign: float) -> np.ndarray:
     """v rotated by q (sign +1) or by its inverse (sign −1): v ± w t + u × t, t = 2 u × v (u = vec q)."""
     q = np.asarray(q, dtype=np.float64)
     v = np.asarray(v, dtype=np.float64)
+    if q.ndim == 2 and v.ndim == 2 and len(q) == len(v) >= _ROWS_COMPILED:   # one compiled pass
+        from simgen.kernels import quat_rotate_rows   # (numba: imported on first use)
+
+        return quat_rotate_rows(np.ascontiguousarray(q), np.ascontiguousarray(v), sign, np.empty((len(q), 3)))
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     if sign < 0:
         w = -w
@@ -161,22 +170,13 @@ def _scan_soa(x: np.ndarray) -> np.ndarray:
 def integrate_rate(q0_wxyz: np.ndarray, omega_p_rads: np.ndarray, dt_s: float) -> np.ndarray:
     """Strapdown attitude q_k = q0 ⊗ Π_{i<k} exp(½(ω_i + ω_{i+1}) dt) (trapezoidal body rate), (T, 4) wxyz.
 
-    ``omega_p_rads`` (T, 3) body-frame rate (rad/s) on a uniform clock of step ``dt_s`` (s). Built
-    component-major and scanned like :func:`quat_cumprod` (no per-sample loop).
+    ``omega_p_rads`` (T, 3) body-frame rate (rad/s) on a uniform clock of step ``dt_s`` (s). A
+    sequential product in a compiled loop (:func:`simgen.kernels.integrate_rate`).
     """
-    w = np.asarray(omega_p_rads, dtype=np.float64)
-    rv = (0.5 * dt_s) * (w[1:] + w[:-1]).T                     # (3, T-1) rotation vectors
-    ang = np.sqrt(np.einsum("ij,ij->j", rv, rv))
-    half = 0.5 * ang
-    small = ang <= 1e-8
-    sinc = np.where(small, 0.5 - ang * ang / 48.0, np.sin(half) / np.where(small, 1.0, ang))  # sin(x/2)/x
-    x = np.empty((4, len(w)))
-    x[:, 0] = q0_wxyz
-    x[0, 1:] = np.cos(half)
-    x[1:, 1:] = sinc * rv
-    out = _scan_soa(x)
-    out /= np.sqrt(np.einsum("ij,ij->j", out, out))
-    return np.ascontiguousarray(out.T)
+    from simgen.kernels import integrate_rate as kernel   # (numba: imported on first use)
+
+    w = np.ascontiguousarray(omega_p_rads, dtype=np.float64)
+    return kernel(np.asarray(q0_wxyz, dtype=np.float64), w, float(dt_s))
 
 
 def quat_cumprod(dq: np.ndarray) -> np.ndarray:

@@ -8,7 +8,7 @@ the magnetometer is not used for yaw (it is passed through in µT, phone frame).
 Filter design (fast, vectorised, built on filterpy):
 
 1. *Gyro strapdown.* The raw rate is integrated to an attitude q_g(k) = q_g(0) ⊗ Π exp(ω̄ dt)
-   (trapezoidal rate, log-depth prefix product: no Python loop). q_g(0) levels the phone with
+   (trapezoidal rate, a sequential product in a compiled loop). q_g(0) levels the phone with
    the first second of accelerometer data, so the gyro reference frame starts z-up.
 2. *Measurement.* In that (slowly drifting) reference frame the specific force
    z(k) = R_g(k) f(k)/G0 is the up vector plus the (zero-mean) motion acceleration; the filter is
@@ -22,7 +22,8 @@ Filter design (fast, vectorised, built on filterpy):
    K is computed once per configuration with ``filterpy.kalman.KalmanFilter`` (Riccati iteration
    started from the DARE solution, ``scipy.linalg.solve_discrete_are``, and run until K stops
    changing), then the filter x_k = (I − KH) F x_{k−1} + K z_k is a fixed linear recursion, run
-   as an IIR filter with ``scipy.signal.lfilter`` over all samples at once (causal, like the OS).
+   as an IIR filter (``scipy.signal.lfilter``'s recursion, compiled: simgen.kernels.lfilter2;
+   causal, like the OS).
    Samples whose |f| differs from G0 by more than ``gate_mps2`` (strong motion) are replaced in
    z by the last accepted direction (vectorised hold), the complementary-filter form of skipping
    the update.
@@ -36,9 +37,8 @@ Filter design (fast, vectorised, built on filterpy):
    OS reference, z up, yaw arbitrary); gravity g_p = R_osᵀ (0, 0, G0) (specific-force sign, as
    in the Sequence schema); user acceleration f − g_p; rotation rate ω − b̂.
 
-Cost: a fixed number of vectorised passes, about 0.5 µs per sample (filter design cached per
-configuration; the strapdown prefix product is a work-efficient log-depth scan on component-major
-arrays); ``benchmarks/bench_sensors.py``.
+Cost: a fixed number of vectorised and compiled (numba, :mod:`simgen.kernels`) passes (filter
+design cached per configuration); ``benchmarks/bench_sensors.py``.
 """
 from __future__ import annotations
 
@@ -48,7 +48,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.signal import lfilter, lfilter_zi
 
-from simgen.kinematics import integrate_rate, quat_conj, quat_mul, quat_rotate, quat_rotate_inv
+from simgen.kinematics import integrate_rate, quat_conj, quat_rotate, quat_rotate_inv
 from simgen.schema.conventions import G0
 from simgen.schema.errors import ConfigError
 
@@ -165,8 +165,14 @@ def _track_up(q_g: np.ndarray, f_unit: np.ndarray, hold: np.ndarray, filt: tuple
     z = np.ascontiguousarray(quat_rotate(q_g, f_unit)[hold].T)  # (3, T): filter along contiguous rows
     b_val, b_rate, a, zi_val, zi_rate = filt
     z0 = z[:, :init_n].mean(axis=1)[:, None]
-    u = lfilter(b_val, a, z, axis=-1, zi=zi_val[None, :] * z0)[0]
-    du = lfilter(b_rate, a, z, axis=-1, zi=zi_rate[None, :] * z0)[0]  # state x[1] is already per second
+    if len(a) == 3 and a[0] == 1.0 and len(b_val) == len(b_rate) == 3:   # lfilter, compiled
+        from simgen.kernels import lfilter2   # (numba: imported on first use)
+
+        u = lfilter2(b_val, a, z, zi_val[None, :] * z0, np.empty_like(z))
+        du = lfilter2(b_rate, a, z, zi_rate[None, :] * z0, np.empty_like(z))  # state x[1] is already per second
+    else:
+        u = lfilter(b_val, a, z, axis=-1, zi=zi_val[None, :] * z0)[0]
+        du = lfilter(b_rate, a, z, axis=-1, zi=zi_rate[None, :] * z0)[0]
     u /= np.sqrt(np.einsum("ij,ij->j", u, u))
     return u.T, du.T
 
@@ -205,8 +211,9 @@ def emulate_os(accel_mps2: np.ndarray, gyro_rads: np.ndarray, rate_hz: float, ma
         bias = bias + quat_rotate_inv(q_g, _cross(u, du))
         if config.passes == 2 and _ == 0:
             q_g = _integrate(q0, w - bias, dt)
-    att = quat_mul(_level(u), q_g)
-    att = att * np.where(att[:, :1] < 0, -1.0, 1.0)
+    from simgen.kernels import level_then   # (numba: imported on first use)
+
+    att = level_then(np.ascontiguousarray(u), q_g, np.empty((T, 4)))   # quat_mul(_level(u), q_g), w >= 0
     grav = quat_rotate_inv(att, np.broadcast_to(np.array([0.0, 0.0, G0]), (T, 3)))
     rate_out = w - bias if config.correct_bias else w.copy()
     return OsOutputs(att, grav, f - grav, rate_out, bias, None if mag_uT is None else np.asarray(mag_uT, dtype=np.float64))

@@ -132,16 +132,3 @@ def test_swing_polynomial_equals_hermite_form() -> None:
     ref = swing_angles_cm(w, dur[r], to_s[:, :, r], hs_s[:, :, r], amps[0, r], amps[1, r], 0.4, amps[2, r])
     got = swing_angles_poly_cm(w, swing_poly_cm(dur, to_s, hs_s)[:, :, r], amps[0, r], amps[1, r], 0.4, amps[2, r])
     np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12)
-
-
-def test_vector_soft_clip_equals_scalar_soft_clip() -> None:
-    from walkers.legs import soft_clip
-    rng = np.random.default_rng(4)
-    x = rng.uniform(-2.0, 2.0, 1000)
-    lo, hi = np.r_[np.full(500, -1.0), np.full(500, -0.5)], np.r_[np.full(500, 1.0), np.full(500, 0.7)]
-    ref = np.r_[soft_clip(x[:500], -1.0, 1.0, gen.JOINT_LIMIT_MARGIN_RAD), soft_clip(x[500:], -0.5, 0.7,
-                                                                                 gen.JOINT_LIMIT_MARGIN_RAD)]
-    assert np.array_equal(gen._soft_clip_v(x, lo, hi), ref)
-    assert np.array_equal(gen._soft_clip_v(x, -1.0, 1.0), soft_clip(x, -1.0, 1.0, gen.JOINT_LIMIT_MARGIN_RAD))
-    small = 0.1 * x
-    assert np.array_equal(gen._soft_clip_v(small, -1.0, 1.0), small)

@@ -125,6 +125,9 @@ def test_turn_candidates_do_not_depend_on_which_are_evaluated_together() -> None
         for c0, c1 in paths._CANDIDATE_CHUNKS + ((5, 6),):
             i2, a2 = paths._arc_candidates(xy, th, d[c0:c1], k[c0:c1], lo, hi)
             assert np.array_equal(i2, inside[c0:c1]) and np.array_equal(a2, ahead[c0:c1])
-        pts = paths._arc_points_many(xy, th, d, 16, k)[:, -1]
-        assert np.array_equal(paths._free_run_xy(pts[:, 0], pts[:, 1], th + d, lo, hi),
-                              paths._free_run_many(pts, th + d, lo, hi))
+        # the same numbers as from the (48, 16, 2) points (to rounding: numpy's and libm's cos, sin)
+        pts = paths._arc_points_many(xy, th, d, 16, k)
+        ref = np.minimum(np.minimum(pts[..., 0].min(1) - lo[0], pts[..., 1].min(1) - lo[1]),
+                         np.minimum(hi[0] - pts[..., 0].max(1), hi[1] - pts[..., 1].max(1)))
+        np.testing.assert_allclose(inside, ref, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(ahead, paths._free_run_many(pts[:, -1], th + d, lo, hi), rtol=1e-12)

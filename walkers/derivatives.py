@@ -97,28 +97,12 @@ def qvel_qacc_cm(qpos: np.ndarray, dt: float, qvel: np.ndarray, qacc: np.ndarray
     ``qacc_out``: optional (nv, m - 8) view (e.g. the transpose of the caller's output rows)
     that receives the accelerations instead; ``qacc`` is then scratch space.
     """
+    from walkers.kernels import qvel_qacc_rows    # (numba: imported on first use)
+
     nq = qpos.shape[0]
     runs = [(7, nq)] if hinge_runs is None else list(hinge_runs)
-    central_diff_inner(qpos[:3], dt, qvel[:3])
-    for a, b in runs:
-        central_diff_inner(qpos[a:b], dt, qvel[a - 1:b - 1])
-    quat = qpos[3:7]
-    dw, dx, dy, dz = central_diff_inner(quat, dt, np.empty((4, qvel.shape[1])))
-    w, x, y, z = quat[:, 2:-2]
-    qvel[3] = w * dx - x * dw - y * dz + z * dy
-    qvel[4] = w * dy + x * dz - y * dw - z * dx
-    qvel[5] = w * dz - x * dy + y * dx - z * dw
-    qvel[3:6] *= 2.0
-    # qacc over qvel rows 0-5 and the hinge runs (merged where they touch)
-    vruns = [(0, 6)] + [(a - 1, b - 1) for a, b in runs]
-    merged = [list(vruns[0])]
-    for a, b in vruns[1:]:
-        if a == merged[-1][1]:
-            merged[-1][1] = b
-        else:
-            merged.append([a, b])
-    for a, b in merged:
-        central_diff_inner(qvel[a:b], dt, qacc[a:b], scale=qacc_out is None)
+    rows = np.array([r for a, b in runs for r in range(a, b)], np.int64)
+    qvel_qacc_rows(qpos, float(dt), rows, qvel, qacc, qacc_out is None)
     if const_rows is not None and len(const_rows):
         qvel[const_rows] = 0.0
         qacc[const_rows] = 0.0

@@ -12,15 +12,13 @@ from walkers import curves, stride
 from walkers.alloc import no_hugepages
 from walkers.derivatives import PAD, qvel_qacc_cm
 from walkers.errors import WalkerError
-from walkers.legs import (leg_fk_pos_cm, leg_ik_cm, rocker_pitch, soft_clip, sole_pose, sole_pose_cm, stance_pitch,
-                          step_of)
+from walkers.legs import rocker_pitch, soft_clip, sole_pose
 from walkers.model.skeleton import Skeleton, cached_skeleton
 from walkers.paths import HeadingPath, TimedPath, office_floor, smoothstep5, vicon_room
-from walkers.rotations import cm_quat_rows_to_mat, cos_sin, quat_zxy_rows, rot_y, rot_z
+from walkers.rotations import cos_sin, rot_y, rot_z
 from walkers.schedule import MOTIONS, make_schedule, speed_profile
-from walkers.swing import (ANKLE, ANKLE_SHARE, BUMP_POWER, FIT_OFFSETS, HIP, KNEE, SWING_HINGES, ankle_bump,
-                           clear_bump, fit_weights, hermite5, knee_bump, peak_knee_rad, swing_angles_poly_cm,
-                           swing_poly_cm)
+from walkers.swing import (ANKLE, BUMP_POWER, FIT_OFFSETS, SWING_HINGES, ankle_bump, clear_bump, fit_weights,
+                           hermite5, knee_bump, peak_knee_rad, swing_poly_cm)
 from walkers.users import UserProfile
 
 #: Root body (x left, y up, z forward) to world (x forward, y left, z up) at zero heading.
@@ -170,36 +168,23 @@ def _sinusoids_on_grid(f: np.ndarray, ph: np.ndarray, amp: np.ndarray, m: int, g
                        where: np.ndarray | None) -> np.ndarray:
     """sum_i amp_i sin(2 pi f_i (t0 + k dt) + ph_i) at k = 0 .. m - 1 (or at k = ``where``):
     with k = B h + l, sin(A_h + b_l) = sin A_h cos b_l + cos A_h sin b_l, the same products
-    and sums at every k (at ``where`` they equal the full grid's bit for bit)."""
+    and sums at every k (at ``where`` they equal the full grid's bit for bit); the sums in a
+    compiled loop (:func:`walkers.kernels.sinusoid_sum`)."""
+    from walkers.kernels import sinusoid_sum, sinusoid_sum_grid   # (numba: imported on first use)
+
     t0, dt = grid
     B = _NOISE_BLOCK
     nh = -(-m // B)
     th = t0 + (np.arange(nh) * B) * dt           # block starts
     tl = np.arange(B) * dt                       # offsets within a block
-    sparse = where is not None and 5 * where.size < m
-    if sparse:                                   # a few samples: gathered from the tables
-        hi, lo = np.divmod(where, B)
-        x = np.zeros(where.size)
-    else:
-        x = np.zeros((nh, B))
-        tmp = np.empty((nh, B))
-    for fi, pi, ai in zip(f, ph, amp):
-        w = 2 * np.pi * fi
-        a = w * th + pi
-        b = w * tl
-        sa, ca, sb, cb = ai * np.sin(a), ai * np.cos(a), np.sin(b), np.cos(b)
-        if sparse:                               # x += (ai sin A) cos b; x += (ai cos A) sin b
-            x += sa[hi] * cb[lo]
-            x += ca[hi] * sb[lo]
-        else:
-            np.multiply(sa[:, None], cb[None, :], out=tmp)
-            x += tmp
-            np.multiply(ca[:, None], sb[None, :], out=tmp)
-            x += tmp
-    if sparse:
-        return x
-    x = x.reshape(-1)[:m]
-    return x if where is None else x[where]
+    w = 2 * np.pi * f
+    a = w[:, None] * th[None, :] + ph[:, None]   # (n, nh): the same products and sums as per sinusoid
+    b = w[:, None] * tl[None, :]
+    sa, ca = amp[:, None] * np.sin(a), amp[:, None] * np.cos(a)
+    sb, cb = np.sin(b), np.cos(b)
+    if where is None:
+        return sinusoid_sum_grid(sa, ca, sb, cb, m, np.empty(m))
+    return sinusoid_sum(sa, ca, sb, cb, np.ascontiguousarray(where, np.int64), np.empty(len(where)))
 
 
 def _per_run(f, x: np.ndarray) -> np.ndarray:
@@ -331,6 +316,8 @@ def _reach_dip(sk: Skeleton, user: UserProfile, steps: dict, ks: np.ndarray, t: 
     longer reach loses at the table's knee limit, as a C2 bump (1 - x^2)^3 of half-width
     REACH_DIP_HALF_S centred on it (bumps add). ``root_xy`` (T, 2) m, ``pelvis_yaw`` (T,) rad,
     ``place`` (K,) the steps' placement fractions."""
+    from walkers.kernels import add_bumps   # (numba: imported on first use)
+
     dip = np.zeros_like(t)
     dt = float(t[1] - t[0])
     half = int(round(REACH_DIP_HALF_S / dt))
@@ -354,11 +341,7 @@ def _reach_dip(sk: Skeleton, user: UserProfile, steps: dict, ks: np.ndarray, t: 
             d_nom = (frac * stance_len) ** 2 + lat * lat
             lost = np.sqrt(np.maximum(reach2 - d_nom, 0.0)) - np.sqrt(np.maximum(reach2 - d_act, 0.0))
             lost *= (1.0 - steps["run_hs"][rows]) * inside  # walking only (running has flight slack)
-            for i in np.flatnonzero(lost > 1e-4):
-                a0, a1 = idx[i] - half, idx[i] + half + 1
-                lo, hi = max(a0, 0), min(a1, t.size)
-                if lo < hi:
-                    dip[lo:hi] += lost[i] * bump[lo - a0:hi - a0]
+            add_bumps(dip, idx, lost, bump, 1e-4)
     return dip
 
 
@@ -599,9 +582,12 @@ def _generate_gait(model, user: UserProfile, motion: str, path, duration_s: floa
 
 def _assembly_plan(sk: Skeleton, clip_joints: bool) -> dict:
     """How qpos is assembled from the named angles: per hinge (name, qpos row, lower and upper
-    clip, soft clip?, value when the generator sets no angle) and the hinges' limits (n_hinge,
-    2). The first :func:`_pose_block` adds "runs", the (start, stop) qpos rows that vary.
-    A fresh dict each call; its parts are remembered while ``sk`` lives."""
+    clip, soft clip?, value when the generator sets no angle), the hinges' limits (n_hinge,
+    2), per leg the swing hinges' limits (6, 2) and whether each is soft-clipped, the legs'
+    packed constants, the (lo, hi, soft, qpos row) of each leg's SWING_HINGES and the compiled
+    kernels' module (:mod:`walkers.kernels`). The first :func:`_pose_block` adds "runs", the
+    (start, stop) qpos rows that vary. A fresh dict each call; its parts are remembered while
+    ``sk`` lives."""
     hit = _PLANS.get(id(sk))
     if hit is not None and hit[0]() is sk and clip_joints:
         return dict(hit[1])
@@ -629,14 +615,27 @@ def _assembly_parts(sk: Skeleton, clip_joints: bool) -> dict:
         fill = min(max(0.0, max(lo, ranges[col][0])), hi)       # np.clip(0, lo', hi) of a scalar
         soft = name[1:] in SWING_HINGES and np.isfinite(lo) and np.isfinite(hi)
         hinges.append((name, int(sk.hinge_qpos_adr[col]), lo, hi, bool(soft), fill))
-    return {"hinges": hinges, "lo_hi": lo_hi}
+    from walkers import kernels
+
+    swing_lims = []
+    for leg in sk.legs:
+        lims = np.array([lo_hi[sk.index[f"{leg.side}{name}"]] for name in SWING_HINGES[:6]])
+        swing_lims.append((lims, np.isfinite(lims).all(axis=1)))
+    by_name = {h[0]: h for h in hinges}
+    leg_rows = []                       # per leg: (lo, hi, soft, qpos row) of its SWING_HINGES
+    for leg in sk.legs:
+        rows = [by_name[f"{leg.side}{name}"] for name in SWING_HINGES]
+        leg_rows.append((np.array([h[2] for h in rows]), np.array([h[3] for h in rows]),
+                         np.array([h[4] for h in rows]), np.array([h[1] for h in rows], np.int64)))
+    return {"hinges": hinges, "lo_hi": lo_hi, "kernels": kernels, "swing_lims": swing_lims,
+            "leg_params": [kernels.leg_params(leg) for leg in sk.legs], "leg_rows": leg_rows,
+            "leg_names": frozenset(f"{leg.side}{name}" for leg in sk.legs for name in SWING_HINGES)}
 
 
 def _pose_block(sk: Skeleton, user: UserProfile, steps: dict, b: dict, arms: tuple[str, str],
                 plan: dict, out: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Foot positions, stance flags and reach errors for one block of samples; its qpos goes
     into ``out`` (nq, m), component-major."""
-    lo_hi = plan["lo_hi"]
     m = b["phase"].shape[0]
     yaw_p, roll_p, pitch_p, run, g = b["yaw_p"], b["roll_p"], b["pitch_p"], b["run"], b["g"]
     root_cm, root_q, root_rot = _root_pose(b)
@@ -644,46 +643,20 @@ def _pose_block(sk: Skeleton, user: UserProfile, steps: dict, b: dict, arms: tup
     foot_pos = np.empty((m, 2, 3))
     stance = np.empty((m, 2), bool)
     reach = np.empty((m, 2))
+    kn = plan["kernels"]
     for j, leg in enumerate(sk.legs):
-        row, u, st = step_of(b["phase"], j, steps)
-        stance[:, j] = st
-        reach[:, j] = 0.0
         qleg = np.empty((len(SWING_HINGES), m))
-        # stance: the foot rolls over its rockers; analytic IK from the pelvis to the sole pose
-        i_st = np.flatnonzero(st)
-        if i_st.size:
-            r_st, u_st = row[i_st], u[i_st]
-            pitch = stance_pitch(steps, r_st, u_st)
-            pos, rot = sole_pose_cm(leg, steps["xy"][r_st], None, pitch,
-                                    (steps["cos_yaw"][r_st], steps["sin_yaw"][r_st]))
-            # (np.take: a contiguous (3, 3, n) result; fancy indexing of the last axis would lay it
-            # out sample-major, and every product below would run over strided rows)
-            res = leg_ik_cm(leg, np.take(root_cm, i_st, axis=1), np.take(root_rot, i_st, axis=2), pos, rot,
-                            want_roll=False)
-            reach[i_st, j] = res["reach_error_m"]
-            foot_pos[i_st, j] = (pos + res["ankle_shift_m"]).T
-            res[f"{leg.side}toesrx"] = -np.maximum(pitch, 0.0)     # toes stay on the floor
-            for h, name in enumerate(SWING_HINGES):
-                qleg[h, i_st] = res[f"{leg.side}{name}"]
-        # swing: joint-space quintic Hermite between the toe-off and heel-strike stance states
-        i_sw = np.flatnonzero(~st)
-        if i_sw.size:
-            r_sw = row[i_sw]
-            t0 = steps["t_to"][r_sw]
-            dur = steps["t_hs"][r_sw + 2] - t0
-            w = np.clip((b["t"][i_sw] - t0) / dur, 0.0, 1.0)
-            q_sw = swing_angles_poly_cm(w, np.take(steps["swing_poly"], r_sw, axis=2), steps["swing_amp_cm"][0, r_sw],
-                                        steps["swing_amp_cm"][1, r_sw], leg.shank_m / (leg.thigh_m + leg.shank_m),
-                                        steps["swing_amp_cm"][2, r_sw])
-            qleg[:, i_sw] = q_sw
-            q_fk = q_sw[:6].copy()           # the foot where the range-limited angles put it
-            for h, name in enumerate(SWING_HINGES[:6]):
-                lo, hi = lo_hi[sk.index[f"{leg.side}{name}"]]
-                if np.isfinite(lo) and np.isfinite(hi):
-                    q_fk[h] = soft_clip(q_fk[h], lo, hi, JOINT_LIMIT_MARGIN_RAD)
-            foot_pos[i_sw, j] = leg_fk_pos_cm(leg, np.take(root_cm, i_sw, axis=1), np.take(root_rot, i_sw, axis=2), q_fk).T
-        for h, name in enumerate(SWING_HINGES):
-            angles[f"{leg.side}{name}"] = qleg[h]
+        # stance: the foot rolls over its rockers, analytic IK from the pelvis to the sole pose;
+        # swing: joint-space quintic Hermite between the toe-off and heel-strike stance states,
+        # the foot where the range-limited angles put it (walkers.kernels.leg_block)
+        lims, soft = plan["swing_lims"][j]
+        kn.leg_block(plan["leg_params"][j], j, b["phase"], b["t"], root_cm, root_rot, steps["duty"],
+                     steps["foot_flat"], steps["heel_rise"], steps["alpha_hs"], steps["alpha_to"], steps["xy"],
+                     steps["cos_yaw"], steps["sin_yaw"], steps["t_to"], steps["t_hs"], steps["swing_poly"],
+                     steps["swing_amp_cm"], lims, soft, JOINT_LIMIT_MARGIN_RAD, qleg, foot_pos[:, j], stance[:, j],
+                     reach[:, j])
+        lo, hi, soft_q, adr = plan["leg_rows"][j]            # into qpos, within the joint ranges
+        kn.clip_rows(qleg, lo, hi, soft_q, JOINT_LIMIT_MARGIN_RAD, adr, out)
     # ---- upper body: spine counter-rotation and levelling, head stabilisation, arms
     spine_yaw = curves.THORAX_PELVIS_GAIN * yaw_p - yaw_p          # thorax = gain x pelvis
     spine_roll = -curves.TRUNK_LEVELLING * roll_p
@@ -701,7 +674,10 @@ def _pose_block(sk: Skeleton, user: UserProfile, steps: dict, b: dict, arms: tup
     out[3:7] = root_q
     first = "runs" not in plan
     static = []                                  # qpos rows constant over every block
+    legs = plan["leg_names"]                     # (written by the leg kernel above)
     for name, adr, lo, hi, soft, fill in plan["hinges"]:
+        if name in legs:
+            continue
         x = angles.get(name)
         if x is None or name in CONSTANT_JOINTS:
             static.append(adr)
@@ -731,9 +707,16 @@ def _root_pose(b: dict, idx=slice(None)) -> tuple[np.ndarray, np.ndarray, np.nda
     ``idx`` of signals ``b`` (all component-major).
 
     Orientation Rz(heading + rotation) Rx(obliquity) Ry(tilt) R_UP, a quaternion product of
-    continuous angles (so its sign is continuous too)."""
-    q = quat_zxy_rows(b["theta"][idx] + b["yaw_p"][idx], b["roll_p"][idx], b["pitch_p"][idx], Q_UP)
-    return np.ascontiguousarray(b["root_pos"][idx].T), q, cm_quat_rows_to_mat(q)
+    continuous angles (so its sign is continuous too): walkers.rotations.quat_zxy_rows and
+    cm_quat_rows_to_mat in one compiled pass (:func:`walkers.kernels.root_pose`)."""
+    from walkers.kernels import root_pose   # (numba: imported on first use)
+
+    pos = b["root_pos"][idx]
+    n = len(pos)
+    q, rot = np.empty((4, n)), np.empty((3, 3, n))
+    root_pose(b["theta"], b["yaw_p"], b["roll_p"], b["pitch_p"],
+              np.arange(len(b["theta"]))[idx] if isinstance(idx, slice) else idx, Q_UP, q, rot)
+    return np.ascontiguousarray(pos.T), q, rot
 
 
 def _swing_boundaries(sk: Skeleton, steps: dict, sig: dict, ks: np.ndarray, dt: float) -> None:
@@ -753,17 +736,18 @@ def _swing_boundaries(sk: Skeleton, steps: dict, sig: dict, ks: np.ndarray, dt: 
     wts = fit_weights(tau, dt)                                       # (3, 2K, 6)
     state = np.zeros((2 * K, 3, len(SWING_HINGES)))
     ev_side = np.concatenate([ks, ks]) % 2
+    from walkers import kernels as kn
     for j, leg in enumerate(sk.legs):
         ev = np.flatnonzero(ev_side == j)                            # events of this leg
         idx = (base[ev, None] + FIT_OFFSETS[None, :]).ravel()
         rr = np.repeat(ev % K, FIT_OFFSETS.size)                     # their step rows
         u = sig["phase"][idx] - ks[rr]
-        pitch = stance_pitch(steps, rr, u)
-        pos, rot = sole_pose_cm(leg, steps["xy"][rr], None, pitch, (steps["cos_yaw"][rr], steps["sin_yaw"][rr]))
         rp, _, rm = _root_pose(sig, idx)
-        res = leg_ik_cm(leg, rp, rm, pos, rot, want_roll=False)
-        res[f"{leg.side}toesrx"] = -np.maximum(pitch, 0.0)
-        vals = np.stack([res[f"{leg.side}{h}"] for h in SWING_HINGES], -1).reshape(ev.size, FIT_OFFSETS.size, -1)
+        q = np.empty((len(SWING_HINGES), idx.size))
+        kn.stance_ik(kn.leg_params(leg), rp, rm, rr, u, steps["duty"], steps["foot_flat"], steps["heel_rise"],
+                     steps["alpha_hs"], steps["alpha_to"], steps["xy"], steps["cos_yaw"], steps["sin_yaw"], q,
+                     np.empty((3, idx.size)), np.empty(idx.size))
+        vals = q.T.reshape(ev.size, FIT_OFFSETS.size, -1)
         state[ev] = np.einsum("dks,ksh->kdh", wts[:, ev], vals)
     out = {"hs_state": state[:K], "to_state": state[K:]}
     steps.update(out)
@@ -817,193 +801,42 @@ def _swing_amplitudes(sk: Skeleton, steps: dict, sig: dict, ks: np.ndarray, dt: 
     Leg shortening: grown (Newton passes on the forward kinematics at a few swing fractions)
     until heel and toe clear the floor by the wanted clearance everywhere in the swing. Ankle:
     the least plantarflexion bump keeping the swing ankle at or above SWING_ANKLE_MIN_RAD at
-    ANKLE_W (alternated with the clearance, which it lowers, ANKLE_PASSES times). The swings of
-    both legs are solved together (each swing's update depends on its own amplitudes only)."""
+    ANKLE_W (alternated with the clearance, which it lowers, ANKLE_PASSES times). Each swing's
+    amplitudes depend on its own swing only (:func:`walkers.kernels.swing_amplitudes`, which
+    stops a swing's passes at its fixed point)."""
+    from walkers import kernels as kn
+
     n = sig["t"].size
     t0 = float(sig["t"][0])
     K = ks.size
     amp = np.zeros((K, 3))
-    w_pk = 3.0 / (3.0 + BUMP_POWER)
-    ws = np.concatenate([[w_pk], CLEARANCE_W])
+    ws = np.concatenate([[3.0 / (3.0 + BUMP_POWER)], CLEARANCE_W])   # the knee bump's peak, then the checks
     nw = ws.size
     req = MIN_TOE_CLEARANCE_M * (4 * ws[1:] * (1 - ws[1:])) ** 3
     knee_target = peak_knee_rad(steps["v_hs"], steps["run_hs"])
-    delta = 0.1
-    legs = [(leg, np.flatnonzero((ks % 2 == j) & (np.arange(K) + 2 < K))) for j, leg in enumerate(sk.legs)]
-    legs = [(leg, rows) for leg, rows in legs if rows.size]
+    legs = [(j, np.flatnonzero((ks % 2 == j) & (np.arange(K) + 2 < K))) for j in range(len(sk.legs))]
+    legs = [(j, rows) for j, rows in legs if rows.size]
     if not legs:
         return amp
     rows = np.concatenate([r for _, r in legs])
-    share = np.concatenate([np.full(r.size, lg.shank_m / (lg.thigh_m + lg.shank_m)) for lg, r in legs])
+    leg_of = np.concatenate([np.full(r.size, j, np.int64) for j, r in legs])
     r = np.repeat(rows, nw)
     w = np.tile(ws, rows.size)
     t_to = steps["t_to"][r]
     dur = np.maximum(steps["t_hs"][r + 2] - t_to, 1e-3)
     idx = np.clip(np.round((t_to + w * dur - t0) / dt).astype(np.int64), 0, n - 1)
     rp, _, rm = _root_pose(sig, idx)
-    q0 = _swing_grid(steps, rows, ws, list(range(6))).reshape(6, -1)
-    # the unbumped swing ankle at ANKLE_W, and the shapes of the bumps that move it there
-    ank0 = _swing_grid(steps, rows, ANKLE_W, [ANKLE])[0]
-    ank_cb = (ANKLE_SHARE * (1.0 - share))[:, None] * clear_bump(ANKLE_W)
-    ank_ab = ankle_bump(ANKLE_W)
-    ab_w = ankle_bump(w)
-    a = np.zeros((rows.size, 3))
-    evaluate = _swing_clearance(sk, legs, rp, rm, w, q0, nw)
-    for p_ank in range(ANKLE_PASSES + 1):
-        if p_ank:                   # the least ankle bump for the clearance found so far
-            low = ank0 - a[:, 1:2] * ank_cb
-            a[:, 2] = np.clip(((SWING_ANKLE_MIN_RAD - low) / ank_ab).max(1), 0.0, np.deg2rad(60.0))
-            if p_ank == ANKLE_PASSES:
-                break
-            evaluate = evaluate.full().with_ankle(q0[ANKLE] + np.repeat(a[:, 2], nw) * ab_w)
-        if p_ank == 0:
-            a[:, 0] = np.clip(knee_target[rows] - evaluate.knee_at(a[:, :2], 0), 0.0, np.deg2rad(80.0))
-        # A swing's update depends on its own amplitudes only, so one whose amplitude a pass
-        # left unchanged is at its fixed point: later passes go over the others only.
-        active = np.arange(rows.size)
-        for _ in range(SOLVER_PASSES):
-            aa = a[active, :2]
-            _, (h0, h1) = evaluate(np.stack([aa, aa + [0.0, delta]]))   # at a and a + delta at once
-            gain = np.maximum((h1[:, 1:] - h0[:, 1:]) / delta, 0.02)
-            need = ((req - h0[:, 1:]) / gain).max(1)
-            new = np.clip(aa[:, 1] + np.maximum(need, -aa[:, 1]), 0.0, np.deg2rad(120.0))
-            a[active, 1] = new
-            moved = np.flatnonzero(new != aa[:, 1])
-            if moved.size == 0:
-                break
-            if moved.size < active.size:
-                active = active[moved]
-                evaluate = evaluate.restrict(moved)
+    q0 = np.ascontiguousarray(_swing_grid(steps, rows, ws, list(range(6))).reshape(6, -1))
+    ank0 = _swing_grid(steps, rows, ANKLE_W, [ANKLE])[0]             # the unbumped swing ankle at ANKLE_W
+    C = np.stack([kn.clearance_params(leg, [sk.hinge_range[sk.index[f"{leg.side}{h}"]] for h in SWING_HINGES[:6]])
+                  for leg in sk.legs])
+    a = np.empty((rows.size, 3))
+    kn.swing_amplitudes(C, leg_of, rp[2], np.ascontiguousarray(rm[2]), q0, knee_bump(ws), clear_bump(ws),
+                        ankle_bump(ws), req, knee_target[rows], ank0, clear_bump(ANKLE_W), ankle_bump(ANKLE_W),
+                        0.1, JOINT_LIMIT_MARGIN_RAD, SWING_ANKLE_MIN_RAD, np.deg2rad(80.0), np.deg2rad(120.0),
+                        np.deg2rad(60.0), SOLVER_PASSES, ANKLE_PASSES, a)
     amp[rows] = a
     return amp
-
-
-def _soft_clip_v(x: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """:func:`walkers.legs.soft_clip` (margin JOINT_LIMIT_MARGIN_RAD) with per-element limits
-    ``lo``, ``hi`` (the shape of ``x``'s last axis) or scalar ones; may return ``x`` itself."""
-    m = JOINT_LIMIT_MARGIN_RAD
-    if np.ndim(lo) == 0 and np.ndim(hi) == 0 and lo + m <= x.min() and x.max() <= hi - m:
-        return x                                  # nothing near the limits (the usual case)
-    top, bot = np.broadcast_to(hi - m, x.shape), np.broadcast_to(lo + m, x.shape)
-    y = x.copy()
-    above = x > top
-    if above.any():
-        tb = top[above]
-        zt = (x[above] - tb) / m
-        y[above] = tb + m * (1.0 - np.exp(-zt - 0.5 * zt * zt))
-    below = x < bot
-    if below.any():
-        bb = bot[below]
-        zb = (bb - x[below]) / m
-        y[below] = bb - m * (1.0 - np.exp(-zb - 0.5 * zb * zb))
-    return y
-
-
-def _swing_clearance(sk: Skeleton, legs: list, rp: np.ndarray, rm: np.ndarray, w: np.ndarray, q0: np.ndarray,
-                     nw: int):
-    """Evaluator a (..., S, 2) -> (knee angle (..., S, nw) rad, lowest sole-point height
-    (..., S, nw) m) of the swing angles ``q0`` (no bumps, (6, S nw)) plus the bump amplitudes
-    ``a`` (see :func:`walkers.swing.swing_angles`), by the forward kinematics of
-    :func:`walkers.legs.leg_fk` reduced to the world-z row (root (3, N) and (3, 3, N)
-    component-major). ``legs``: (leg, step rows) whose swings are, in this order, the S swings.
-    Only hip flexion, knee and ankle flexion depend on ``a``; the rest is computed once.
-    ``evaluate.with_ankle(q)`` is the same evaluator with the unbumped ankle angles replaced by
-    ``q`` (S nw,), ``evaluate.full()`` the one before any ``restrict``."""
-    kb, cb = knee_bump(w), clear_bump(w)
-    parts: dict[str, list] = {}
-    consts: dict[str, list] = {}
-    start = 0
-    for leg, rows in legs:
-        sl = slice(start, start + rows.size * nw)
-        start = sl.stop
-        npt = sl.stop - sl.start
-        lims = [sk.hinge_range[sk.index[f"{leg.side}{h}"]] for h in SWING_HINGES[:6]]
-        hz, hy, az = (soft_clip(q0[h, sl], lims[h][0], lims[h][1], JOINT_LIMIT_MARGIN_RAD) for h in (0, 1, 4))
-        rml = rm[2, :, sl]
-        hip_z = rp[2, sl] + (rml[0] * leg.hip_pos[0] + rml[1] * leg.hip_pos[1] + rml[2] * leg.hip_pos[2])
-        f = leg.femur_rot
-        r0, r1, r2 = (rml[0] * f[0, j] + rml[1] * f[1, j] + rml[2] * f[2, j] for j in range(3))
-        c, s_ = cos_sin(hz)
-        r0, r1 = r0 * c + r1 * s_, r1 * c - r0 * s_                   # @ Rz(hz)
-        c, s_ = cos_sin(hy)
-        r0, r2 = r0 * c - r2 * s_, r0 * s_ + r2 * c                   # @ Ry(hy)
-        # foot row z (t0, t1, t2) @ G with G = foot_rot Rz(az)
-        ca, sa = cos_sin(az)
-        fr = leg.foot_rot
-        side_off = np.array([0.0, leg.heel_half_width_m, 0.0])
-        pts = np.stack([leg.heel_pivot + side_off, leg.heel_pivot - side_off, leg.ball_pivot + side_off,
-                        leg.ball_pivot - side_off, leg.toe_tip])                  # sole frame
-        rad = np.array([leg.contact_radius_m] * 4 + [leg.toe_radius_m])
-        pf = leg.sole_origin[None, :] + pts @ leg.sole_rot.T  # sole points, foot frame
-        share = leg.shank_m / (leg.thigh_m + leg.shank_m)
-        const = {"share": share, "ank_share": ANKLE_SHARE * (1.0 - share), "l1": leg.thigh_m, "l2": leg.shank_m,
-                 "g02": fr[0, 2], "g12": fr[1, 2], "g22": fr[2, 2],
-                 **{f"lo{h}": lims[h][0] for h in (2, 3, 5)}, **{f"hi{h}": lims[h][1] for h in (2, 3, 5)},
-                 **{f"pf4{c}": pf[4, c] for c in range(3)},
-                 **{f"pm{q}{c}": 0.5 * (pf[q, c] + pf[q + 1, c]) for q in (0, 2) for c in range(3)},
-                 **{f"e{c}": 0.5 * (pf[0, c] - pf[1, c]) for c in range(3)}, "rad0": rad[0], "rad4": rad[4]}
-        vals = {"hip_z": hip_z, "r0": r0, "r1": r1, "r2": r2,
-                **{f"g{i}0": fr[i, 0] * ca + fr[i, 1] * sa for i in range(3)},
-                **{f"g{i}1": fr[i, 1] * ca - fr[i, 0] * sa for i in range(3)},
-                }
-        for k, v in vals.items():
-            parts.setdefault(k, []).append(v)
-        for k, v in const.items():
-            consts.setdefault(k, []).append((float(v), npt))
-    pre = {k: np.concatenate(v) for k, v in parts.items()}
-    for k, v in consts.items():     # a leg constant equal for all legs stays a scalar
-        pre[k] = v[0][0] if len({x for x, _ in v}) == 1 else np.concatenate([np.full(m, x) for x, m in v])
-    pre.update({"q_knee": q0[KNEE], "q_hip": q0[HIP], "q_ank": q0[ANKLE], "kb": kb, "cb": cb})
-
-    def evaluator(p: dict):
-        cb, kb, r0, r1, r2 = p["cb"], p["kb"], p["r0"], p["r1"], p["r2"]
-
-        def evaluate(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-            a0, a1 = np.repeat(a[..., 0], nw, axis=-1), np.repeat(a[..., 1], nw, axis=-1)
-            cl = a1 * cb
-            knee = _soft_clip_v(p["q_knee"] + a0 * kb + cl, p["lo3"], p["hi3"])
-            hx = _soft_clip_v(p["q_hip"] - p["share"] * cl, p["lo2"], p["hi2"])
-            ax = _soft_clip_v(p["q_ank"] - p["ank_share"] * cl, p["lo5"], p["hi5"])
-            c, s_ = cos_sin(hx)
-            f1, f2 = r1 * c + r2 * s_, r2 * c - r1 * s_                # femur row z
-            c, s_ = cos_sin(knee)
-            t0, t1, t2 = r0, f1 * c + f2 * s_, f2 * c - f1 * s_       # tibia row z
-            ankle_z = p["hip_z"] - p["l1"] * f1 - p["l2"] * t1
-            u0 = t0 * p["g00"] + t1 * p["g10"] + t2 * p["g20"]
-            u1 = t0 * p["g01"] + t1 * p["g11"] + t2 * p["g21"]
-            u2 = t0 * p["g02"] + t1 * p["g12"] + t2 * p["g22"]
-            c, s_ = cos_sin(ax)
-            u1, u2 = u1 * c + u2 * s_, u2 * c - u1 * s_                # foot row z
-            # lowest sole point: the heel and ball pivots in pairs (mid-point +- the same lateral
-            # offset e, the same radius) reach down to (mid-point) - |u . e|, then the toe tip
-            side = np.abs(u0 * p["e0"] + u1 * p["e1"] + u2 * p["e2"])
-            z = None
-            for q in (0, 2):
-                zq = ankle_z + (u0 * p[f"pm{q}0"] + u1 * p[f"pm{q}1"] + u2 * p[f"pm{q}2"]) - p["rad0"]
-                zq -= side
-                z = zq if z is None else np.minimum(z, zq, out=z)
-            zq = ankle_z + (u0 * p["pf40"] + u1 * p["pf41"] + u2 * p["pf42"]) - p["rad4"]
-            np.minimum(z, zq, out=z)
-            shape = knee.shape[:-1] + (-1, nw)
-            return knee.reshape(shape), z.reshape(shape)
-
-        def knee_at(a: np.ndarray, col: int) -> np.ndarray:
-            """Knee angle (S,) at swing fraction ``col`` only (as ``evaluate(a)[0][:, col]``)."""
-            sel = slice(col, None, nw)
-            lo, hi = (x[sel] if np.ndim(x) else x for x in (p["lo3"], p["hi3"]))
-            return _soft_clip_v(p["q_knee"][sel] + a[:, 0] * kb[sel] + a[:, 1] * cb[sel], lo, hi)
-
-        def restrict(rows: np.ndarray):
-            """The same evaluator over the swings ``rows`` only (a (len(rows), 2))."""
-            return evaluator({k: v.reshape(-1, nw)[rows].reshape(-1) if np.ndim(v) else v for k, v in p.items()})
-
-        evaluate.restrict = restrict
-        evaluate.knee_at = knee_at
-        evaluate.with_ankle = lambda q_ank: evaluator({**p, "q_ank": q_ank})
-        evaluate.full = lambda: evaluator(pre)
-        return evaluate
-
-    return evaluator(pre)
 
 
 def _slow_in_turns(v: np.ndarray, s: np.ndarray, geo, a_max_mps2: float, dt: float,
@@ -1040,16 +873,16 @@ def _fill_short_gaps(moving: np.ndarray, min_len: int) -> np.ndarray:
 def _arms(sk: Skeleton, angles: dict, cs_psi: tuple[np.ndarray, np.ndarray], v: np.ndarray, run: np.ndarray,
           g: np.ndarray, user: UserProfile, styles: tuple[str, str]) -> None:
     """Shoulder and elbow from the normative curves (arm counter-swing); hands relaxed.
-    ``cs_psi``: (cos, sin) of the stride phase psi (the right arm's phase is psi + pi)."""
+    ``cs_psi``: (cos, sin) of the stride phase psi (the right arm's phase is psi + pi); per
+    sample in one compiled pass per arm (:func:`walkers.kernels.arm_angles`)."""
+    from walkers.kernels import arm_angles   # (numba: imported on first use)
+
     amp = curves.speed_scale(v) * g * user.gait.arm_swing
     c_psi, s_psi = cs_psi
+    SH, EL = curves.SHOULDER_FLEXION, curves.ELBOW_FLEXION
+    assert len(SH.a_deg) == len(EL.a_deg) == 1, "the arm curves are first harmonics only"
     for j, s in enumerate("lr"):
         sh_mean, el_mean, scale = ARM_STYLES[styles[j]]
-        # the arm curves are first harmonics only: cos, sin of psi + pi are -cos, -sin of psi
-        harm: dict = {1: (c_psi, s_psi) if s == "l" else (-c_psi, -s_psi)}
-        ph = c_psi                                  # (its shape only: the harmonics are given)
-        flex = curves.SHOULDER_FLEXION(ph, amp * (1 + 0.3 * run) * scale, harm) + np.deg2rad(sh_mean)
-        elbow = curves.ELBOW_FLEXION(ph, amp * scale, harm) + np.deg2rad(el_mean) + np.deg2rad(65.0) * run
         abd_deg, twist_deg = ARM_REST_DEG[s]
         abd = np.deg2rad(abd_deg) * (1.0 if s == "l" else -1.0)
         # Humerus frame wanted in the thorax frame: Rz(abd) Rx(-flex) rest, rest with x to the
@@ -1059,16 +892,15 @@ def _arms(sk: Skeleton, angles: dict, cs_psi: tuple[np.ndarray, np.ndarray], v: 
         left_m = sk.humerus_rot[j].T @ rot_z(abd)
         p0, p1 = np.diag([1.0, 0, 0]), np.diag([0, 1.0, 1.0])
         p2 = np.array([[0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])
-        c0, c1, c2 = (left_m @ p @ rest for p in (p0, p1, p2))
-        cf, sf = cos_sin(flex)
-
-        def el(i: int, k: int) -> np.ndarray:
-            return c0[i, k] + cf * c1[i, k] - sf * c2[i, k]
-
-        angles[f"{s}humerusry"] = np.arcsin(np.clip(-el(2, 0), -1.0, 1.0))
-        angles[f"{s}humerusrx"] = np.arctan2(el(2, 1), el(2, 2))
-        angles[f"{s}humerusrz"] = np.arctan2(el(1, 0), el(0, 0))
-        angles[f"{s}radiusrx"] = elbow
+        c0, c1, c2 = (np.ascontiguousarray(left_m @ p @ rest) for p in (p0, p1, p2))
+        out = np.empty((4, len(c_psi)))
+        # the arm curves are first harmonics only: cos, sin of psi + pi are -cos, -sin of psi
+        arm_angles(c_psi, s_psi, 1.0 if s == "l" else -1.0, amp * (1 + 0.3 * run) * scale, amp * scale, run,
+                   np.array([SH.mean_deg, SH.a_deg[0], SH.b_deg[0], np.deg2rad(sh_mean), 0.0]),
+                   np.array([EL.mean_deg, EL.a_deg[0], EL.b_deg[0], np.deg2rad(el_mean), np.deg2rad(65.0)]),
+                   c0, c1, c2, out)
+        angles[f"{s}humerusry"], angles[f"{s}humerusrx"], angles[f"{s}humerusrz"], angles[f"{s}radiusrx"] = out
+        flex = out[3]                               # (its shape only)
         angles[f"{s}wristry"] = np.full_like(flex, 1.2 if s == "l" else -1.2)
         angles[f"{s}fingersrx"] = np.full_like(flex, 0.35)
         angles[f"{s}thumbrx"] = np.full_like(flex, 0.3)

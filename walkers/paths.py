@@ -79,11 +79,14 @@ _S5_CACHE: dict[int, np.ndarray] = {}
 
 
 def _turn_displacement(theta0: float, dtheta: float, length: float, n: int = 64) -> np.ndarray:
+    """(dx, dy) m of a quintic turn by ``dtheta`` rad over ``length`` m from heading ``theta0``
+    (mid-point rule over ``n`` points)."""
     s5 = _S5_CACHE.get(n)
     if s5 is None:
         s5 = _S5_CACHE[n] = smoothstep5((np.arange(n) + 0.5) / n)
-    th = theta0 + dtheta * s5
-    return np.array([np.cos(th).sum(), np.sin(th).sum()]) * (length / n)
+    from walkers.kernels import turn_displacement   # (numba: imported on first use)
+
+    return np.array(turn_displacement(float(theta0), float(dtheta), float(length), s5))
 
 
 class _Builder:
@@ -178,33 +181,16 @@ def _arc_candidates(xy: np.ndarray, theta: float, dthetas: np.ndarray, max_curva
                     lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For the turns of :func:`_arc_points_many` (n = 16): the least clearance of their points
     inside the box [lo, hi] (negative: outside) and the free run ahead of their end points,
-    with the same arithmetic as from the (len, 16, 2) points."""
-    length = np.maximum(0.5, 1.875 * np.abs(dthetas) / max_curvature_per_m)
-    th = theta + dthetas[:, None] * _ARC_S5[None, :]
-    step = (length / 16)[:, None]
-    c = np.cos(th)
-    c *= step
-    px = np.cumsum(c, axis=1, out=c)
-    px += xy[0]
-    sn = np.sin(th)
-    sn *= step
-    py = np.cumsum(sn, axis=1, out=sn)
-    py += xy[1]
-    # min(p - c) = min(p) - c exactly (rounding is monotonic): reduce first, then offset
-    inside = np.minimum(np.minimum(px.min(axis=1) - lo[0], py.min(axis=1) - lo[1]),
-                        np.minimum(hi[0] - px.max(axis=1), hi[1] - py.max(axis=1)))
-    ahead = _free_run_xy(px[:, -1], py[:, -1], theta + dthetas, lo, hi)
+    with the same arithmetic as from the (len, 16, 2) points (a compiled loop:
+    :func:`walkers.kernels.arc_candidates`)."""
+    from walkers.kernels import arc_candidates   # (numba: imported on first use)
+
+    inside, ahead = np.empty(dthetas.size), np.empty(dthetas.size)
+    kap = np.asarray(max_curvature_per_m, float)
+    arc_candidates(float(xy[0]), float(xy[1]), float(theta), np.ascontiguousarray(dthetas, float),
+                   np.full(dthetas.size, float(kap)) if kap.ndim == 0 else np.ascontiguousarray(kap), _ARC_S5,
+                   float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]), inside, ahead)
     return inside, ahead
-
-
-def _free_run_xy(x: np.ndarray, y: np.ndarray, theta: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """:func:`_free_run_many` of the points (x, y) (len,) each (the same arithmetic)."""
-    best = None
-    for p, u, l_, h_ in ((x, np.cos(theta), lo[0], hi[0]), (y, np.sin(theta), lo[1], hi[1])):
-        bound = np.where(u > 0.0, h_, l_) - p
-        t = np.divide(bound, u, out=np.full(u.shape, np.inf), where=np.abs(u) > 1e-9)
-        best = t if best is None else np.minimum(best, t, out=best)
-    return best
 
 
 def _arcs_from(xy: np.ndarray, theta: np.ndarray, dtheta: float, max_curvature_per_m: float,

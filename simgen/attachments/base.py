@@ -9,8 +9,6 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from numpy.lib.stride_tricks import sliding_window_view
-
 from simgen.chain import BodyChain, FrameMotion, compile_step
 
 #: iPhone 7 Plus body, Apple technical specifications: 158.2 × 77.9 × 7.3 mm, 188 g.
@@ -325,6 +323,13 @@ def _sosfiltfilt0(sos: np.ndarray, x: np.ndarray) -> np.ndarray:
         raise ValueError(f"the input needs more than {edge} samples")
     ext = np.concatenate((2 * x[:1] - x[edge:0:-1], x, 2 * x[-1:] - x[-2:-(edge + 2):-1]), axis=0)
     zi = _sos_zi(np.ascontiguousarray(sos, float).tobytes(), n_sections).reshape(n_sections, 2, *([1] * (x.ndim - 1)))
+    if x.ndim == 2 and np.all(sos[:, 3] == 1.0):      # sosfilt's loop, compiled (the same operations)
+        from simgen.kernels import sosfilt_cols   # (numba: imported on first use)
+
+        sos_c = np.ascontiguousarray(sos, float)
+        y = sosfilt_cols(sos_c, ext, zi * ext[:1], np.empty_like(ext))
+        y = sosfilt_cols(sos_c, np.ascontiguousarray(y[::-1]), zi * y[-1:], np.empty_like(ext))
+        return y[::-1][edge:-edge]
     y, _ = sosfilt(sos, ext, axis=0, zi=zi * ext[:1])
     y, _ = sosfilt(sos, y[::-1], axis=0, zi=zi * y[-1:])
     return y[::-1][edge:-edge]
@@ -346,18 +351,17 @@ def _bspline_orders(ctrl: np.ndarray, m: int, rate_hz: float, n: int, orders: An
     ``channels_first``: as contiguous (C, n) arrays instead of (n, C) views.
 
     Sampling a uniform B-spline is an upsample-by-m FIR: y[j·m + r] = Σ_i W[r, i] · ctrl[j + i]
-    (points j−2 … j+3), i.e. one matrix product of the (C·J, 6) windows of control points with
-    the (6, m) weights per order (agrees with a polyphase FIR to rounding, ≤ 1e-15 relative).
+    (points j−2 … j+3), one compiled pass per order (:func:`simgen.kernels.bspline_eval`).
     """
+    from simgen.kernels import bspline_eval   # (numba: imported on first use)
+
     h = m / rate_hz
     W = _bspline5_weights(m, max(orders) + 1)
-    J = -(-n // m)
-    C = ctrl.shape[1]
-    win = sliding_window_view(np.ascontiguousarray(ctrl.T), 6, axis=1)[:, :J].reshape(C * J, 6)
+    c = np.ascontiguousarray(ctrl, float)
     out = []
     for k in orders:
-        y = (win @ (W[k * m:(k + 1) * m] / h**k).T).reshape(C, J * m)[:, :n]
-        out.append(np.ascontiguousarray(y) if channels_first else y.T)
+        y = bspline_eval(c, np.ascontiguousarray((W[k * m:(k + 1) * m] / h**k).T), np.empty((ctrl.shape[1], n)))
+        out.append(y if channels_first else y.T)
     return out
 
 
@@ -406,6 +410,11 @@ def _normalised(u: np.ndarray, du: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 _CONJ = np.array([[1.0], [-1.0], [-1.0], [-1.0]])
 
 
+#: whether :func:`damped` runs its per-axis attitude algebra compiled
+#: (:func:`simgen.kernels.damped_attitude`); tests switch it off to compare with the numpy form
+_COMPILED = True
+
+
 def damped(fm: FrameMotion, time_s: np.ndarray, transfer_pos: float, transfer_rot: float | np.ndarray, cutoff_hz: float,
            extra_rotvec_p: tuple[np.ndarray, np.ndarray] | None = None) -> FrameMotion:
     """A carrier's motion with its oscillation above ``cutoff_hz`` scaled by the transfer factors
@@ -424,14 +433,16 @@ def damped(fm: FrameMotion, time_s: np.ndarray, transfer_pos: float, transfer_ro
     rate = 1.0 / float(time_s[1] - time_s[0])
     kp = float(transfer_pos)
     kr = np.asarray(transfer_rot, float)
-    qc = _quat_rows_from_matrix(fm.rot)                                  # (4, T)
-    flips = np.cumsum(np.einsum("it,it->t", qc[:, 1:], qc[:, :-1]) < 0.0) % 2 == 1
-    qc[:, 1:] *= np.where(flips, -1.0, 1.0)
+    compiled = _COMPILED and kr.shape == (3,)
+    if compiled:
+        from simgen import kernels   # (numba: imported on first use)
+
+        qc = kernels.quat_rows_continuous(fm.rot, np.empty((4, len(fm.rot))))
+    else:
+        qc = _quat_rows_from_matrix(fm.rot)                              # (4, T)
+        flips = np.cumsum(np.einsum("it,it->t", qc[:, 1:], qc[:, :-1]) < 0.0) % 2 == 1
+        qc[:, 1:] *= np.where(flips, -1.0, 1.0)
     T = qc.shape[1]
-    s = np.empty(T)                                                      # scratch of the products
-    t1, t2, dq = np.empty((4, T)), np.empty((4, T)), np.empty((4, T))   # work buffers, reused below
-    _qmul((None, *fm.omega_rads.T), qc, dq, s, pure_a=True)
-    dq *= 0.5                                                            # q' = ½ (0, ω_w) ⊗ q
     if kp == 1.0:
         q_lp, dq_lp = _bspline_orders(*_lowpass_ctrl(qc, rate, cutoff_hz, True), rate, T, (0, 1), channels_first=True)
         pos, vel, acc = fm.pos_m, fm.vel_mps, fm.acc_mps2
@@ -440,6 +451,17 @@ def damped(fm: FrameMotion, time_s: np.ndarray, transfer_pos: float, transfer_ro
         (p_lp, q_lp), (v_lp, dq_lp) = (np.split(y, [3]) for y in _bspline_orders(ctrl, m, rate, T, (0, 1), channels_first=True))
         a_lp = _bspline_orders(ctrl[:, :3], m, rate, T, (2,))[0]  # the attitude's 2nd derivative is not needed
         pos, vel, acc = kp * fm.pos_m + (1.0 - kp) * p_lp.T, kp * fm.vel_mps + (1.0 - kp) * v_lp.T, kp * fm.acc_mps2 + (1.0 - kp) * a_lp
+    if compiled:         # the attitude algebra below, per sample in one pass
+        th, dth = ((np.ascontiguousarray(x, float) for x in extra_rotvec_p) if extra_rotvec_p is not None
+                   else (np.empty((0, 3)), np.empty((0, 3))))
+        quat, rot, omega = np.empty((T, 4)), np.empty((T, 3, 3)), np.empty((T, 3))
+        kernels.damped_attitude(qc, fm.omega_rads, q_lp, dq_lp, kr, th, dth, quat, rot, omega)
+        return SmoothedMotion(pos_m=pos, rot=rot, vel_mps=vel, acc_mps2=acc, omega_rads=omega,
+                              alpha_rads2=np.full((T, 3), np.nan), quat_wxyz=quat)
+    s = np.empty(T)                                                      # scratch of the products
+    t1, t2, dq = np.empty((4, T)), np.empty((4, T)), np.empty((4, T))   # work buffers, reused below
+    _qmul((None, *fm.omega_rads.T), qc, dq, s, pure_a=True)
+    dq *= 0.5                                                            # q' = ½ (0, ω_w) ⊗ q
     if kr.ndim == 0:
         qh, dqh = _normalised(kr * qc + (1.0 - kr) * q_lp, kr * dq + (1.0 - kr) * dq_lp)
     else:  # per-axis transfer of the rotation relative to the low-passed attitude
