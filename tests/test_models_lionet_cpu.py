@@ -23,7 +23,8 @@ def _ref(m: LIONet, x: np.ndarray) -> np.ndarray:
         return m(torch.from_numpy(x[None]))[0].numpy()
 
 
-@pytest.mark.parametrize("cfg,lengths", [({}, (200, 256, 300, 150, 1)), ({"filters": 16, "layers": 4, "out_dim": 3}, (16, 10, 40))])
+@pytest.mark.parametrize("cfg,lengths", [({}, (200, 256, 300, 150, 1)), ({"filters": 16, "layers": 4, "out_dim": 3}, (16, 10, 40)),
+                                         ({"filters": 64, "layers": 3, "in_channels": 9}, (8, 5, 30)), ({"layers": 1}, (2, 1, 7))])
 def test_window_matches_torch(cfg: dict, lengths: tuple) -> None:
     m = _model(0, **cfg)
     net = LIONetCPU(m)
@@ -33,11 +34,12 @@ def test_window_matches_torch(cfg: dict, lengths: tuple) -> None:
 
 
 @pytest.mark.parametrize("window,stride,cfg", [(200, 10, {}), (200, 1, {"layers": 8}), (50, 5, {"layers": 6, "filters": 16}),
-                                              (64, 64, {"layers": 6}), (100, 7, {})])
+                                              (64, 64, {"layers": 6}), (100, 7, {}), (8, 2, {"layers": 3, "filters": 64}),
+                                              (2, 1, {"layers": 1})])
 def test_stream_matches_window(window: int, stride: int, cfg: dict) -> None:
     m = _model(2, **cfg)
     net = LIONetCPU(m)
-    x = np.random.default_rng(3).standard_normal((window + 40 * stride, 6)).astype(np.float32)
+    x = np.random.default_rng(3).standard_normal((window + 40 * stride, m.config.in_channels)).astype(np.float32)
     st = net.stream(window, stride)
     checked = 0
     for i in range(len(x) // stride):

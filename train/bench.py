@@ -207,7 +207,7 @@ def streaming_numbers(model: Any, runs: int, rng: np.random.Generator, workdir: 
                 "ub": lambda: upd_iob.push(xn_np)}
             if batch == 1:  # the compiled CPU runtime (numba), batch 1 only
                 candidates.update(_cpu_runtime_calls(model, xw_np[0], xn_np[0]))
-            t = _interleaved_medians(candidates, n_onnx)
+            t = _interleaved_medians(candidates, n_onnx, rounds=20)
             if batch == 1:
                 out["cpu"] = _cpu_runtime_numbers(model, t, xs[0].numpy())
             (ow, ow_min), (os_, os_min), (owb, owb_min), (osb, osb_min) = t["w"], t["u"], t["wb"], t["ub"]

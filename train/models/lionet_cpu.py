@@ -2,14 +2,16 @@
 
 Why a second runtime. At batch 1 ONNX Runtime charges about 0.5-1 us per operator whatever its
 size (``lionet_stream.py``), so a streaming update of 34 tiny block evaluations costs almost as
-much as a window of 255. Here each call is one compiled function (about 1 us of call overhead)
-whose loops run the same arithmetic as :class:`~train.models.lionet.LIONet.forward`: what a
-mobile deployment would hand-write in C. Both entry points share the block kernel, so their
-ratio measures what streaming saves when the call overhead is small. Matrix products go to
-BLAS (numba's ``np.dot``: sgemm for the window's many-row levels, sgemv per node for the
-update's few rows). Measured here (``python -m train bench``): the update is about 3.5x cheaper
-than the window, not the 7.5x of the evaluations, because BLAS runs the window's 64-row products
-at about 35 GMAC/s and the update's matrix-vector products at about 17.
+much as a window of 255. Here each call is one compiled function (about 0.5 us of dispatch with
+its five array arguments) whose loops run the same arithmetic as
+:meth:`~train.models.lionet.LIONet.forward`: what a mobile deployment would hand-write in C.
+Matrix products: BLAS sgemm (numba's ``np.dot``) for the window's levels with many rows, and a
+register-blocked matrix-vector loop (``_matvec_acc``, 8-lane fused multiply-adds emitted through
+a numba intrinsic) for few rows, where sgemm and sgemv spend most of their time on call
+overhead (64 x 64: 0.15 us against sgemv's 0.25; 32 x 32: 0.04 against 0.11). The window gets
+the faster of the two at every level (``_GEMM_ROWS``, measured), the update reads its taps in
+place from the rings. Measured here (``python -m train bench``, README): update about 15 us,
+window about 80 us, against ONNX Runtime's 59 and 85.
 
 * :class:`LIONetCPU` (``window(x)``): the binary tree of one (T, C_in) window, exactly as
   ``LIONet.forward`` (left zero padding to 2**layers frames; tree positions before the window
@@ -34,6 +36,10 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
+from llvmlite import ir
+from numba import types
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 _NJIT = dict(cache=True, nogil=True, error_model="numpy", boundscheck=False)
 #: |pre-activation| beyond which tanh and sigmoid are 1 (or 0) in float32.
@@ -90,15 +96,96 @@ def _gates(acc: np.ndarray, b: np.ndarray, z: np.ndarray) -> None:
             z[r, o] = t * ((one if g >= 0 else e) / (one + e))
 
 
-#: Row count from which one matrix-matrix product (BLAS sgemm) beats a matrix-vector product per row.
-_GEMM_ROWS = 8
+#: Row count from which one matrix-matrix product (BLAS sgemm) beats the register-blocked
+#: matrix-vector loop per row (measured for the window: 16 gives its best time, 8 is 7 % slower).
+_GEMM_ROWS = 16
+_VEC = ir.VectorType(ir.FloatType(), 8)
+
+
+def _make_matvec_block(chunks: int):  # noqa: ANN202 (returns a numba intrinsic)
+    """An intrinsic ``y[c0:c0 + 8 chunks] += x (K,) @ w[:, c0:c0 + 8 chunks]`` (float32, C-contiguous).
+
+    Why not BLAS: sgemv on a 64 x 64 matrix costs about 0.25 us here, 0.11 us at 32 x 32, mostly
+    call overhead and a layout that reloads its accumulators. This loop keeps ``chunks`` 8-lane
+    accumulators in registers over the K inputs (one broadcast, ``chunks`` loads and fused
+    multiply-adds per input): about 0.15 and 0.04 us. LLVM lowers the 8-lane vectors to whatever
+    the CPU has (AVX2 here; two SSE halves elsewhere), so the result is portable.
+    """
+    @intrinsic
+    def matvec_block(typingctx, x, w, y, c0):  # noqa: ANN001, ANN202
+        sig = types.void(x, w, y, types.intp)
+
+        def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
+            xa = context.make_array(signature.args[0])(context, builder, args[0])
+            wa = context.make_array(signature.args[1])(context, builder, args[1])
+            ya = context.make_array(signature.args[2])(context, builder, args[2])
+            col0 = args[3]
+            k = builder.extract_value(xa.shape, 0)
+            m = builder.extract_value(wa.shape, 1)
+            fma = cgutils.get_or_insert_function(builder.module, ir.FunctionType(_VEC, [_VEC] * 3), "llvm.fma.v8f32")
+            vec_ptr = _VEC.as_pointer()
+            undef = ir.Constant(_VEC, ir.Undefined)
+            lane0 = ir.Constant(ir.IntType(32), 0)
+            splat = ir.Constant(ir.VectorType(ir.IntType(32), 8), [0] * 8)
+            accs = []
+            for _ in range(chunks):  # allocas that LLVM promotes to registers
+                p = cgutils.alloca_once(builder, _VEC)
+                builder.store(ir.Constant(_VEC, [0.0] * 8), p)
+                accs.append(p)
+            with cgutils.for_range(builder, k) as loop:
+                i = loop.index
+                a = builder.load(builder.gep(xa.data, [i]))
+                av = builder.shuffle_vector(builder.insert_element(undef, a, lane0), undef, splat)
+                row = builder.add(builder.mul(i, m), col0)
+                for j, p in enumerate(accs):
+                    at = builder.gep(wa.data, [builder.add(row, ir.Constant(row.type, 8 * j))])
+                    wv = builder.load(builder.bitcast(at, vec_ptr), align=4)
+                    builder.store(builder.call(fma, [av, wv, builder.load(p)]), p)
+            for j, p in enumerate(accs):
+                at = builder.gep(ya.data, [builder.add(col0, ir.Constant(col0.type, 8 * j))])
+                yp = builder.bitcast(at, vec_ptr)
+                builder.store(builder.fadd(builder.load(yp, align=4), builder.load(p)), yp, align=4)
+            return context.get_dummy_value()
+
+        return sig, codegen
+
+    return matvec_block
+
+
+_MV8, _MV4, _MV2, _MV1 = (_make_matvec_block(n) for n in (8, 4, 2, 1))
+
+
+@numba.njit(**_NJIT)
+def _matvec_acc(x: np.ndarray, w: np.ndarray, y: np.ndarray) -> None:
+    """y (M,) += x (K,) @ w (K, M), all float32 and C-contiguous; register-blocked for M % 8 == 0."""
+    k, m = w.shape
+    c = 0
+    while m - c >= 8:
+        left = (m - c) // 8
+        if left >= 8:
+            _MV8(x, w, y, c)
+            c += 64
+        elif left >= 4:
+            _MV4(x, w, y, c)
+            c += 32
+        elif left >= 2:
+            _MV2(x, w, y, c)
+            c += 16
+        else:
+            _MV1(x, w, y, c)
+            c += 8
+    for i in range(k):  # the columns past the last multiple of 8 (e.g. a 2-output head)
+        a = x[i]
+        for o in range(c, m):
+            y[o] += a * w[i, o]
 
 
 @numba.njit(**_NJIT)
 def _affine(x: np.ndarray, w: np.ndarray, b: np.ndarray, out: np.ndarray, tmp: np.ndarray) -> None:
     """out (n, M) += x (n, K) @ w (K, M) + b (M,); ``tmp`` (>= n * M,) is scratch.
 
-    BLAS through numba: sgemm for many rows, sgemv per row for few (sgemm is slow at 1-6 rows).
+    Many rows: one BLAS sgemm (numba's ``np.dot``); few: the register-blocked matrix-vector loop
+    per row (sgemm is slow at 1-6 rows and sgemv has a large fixed cost at these sizes).
     """
     n = x.shape[0]
     m = w.shape[1]
@@ -109,11 +196,25 @@ def _affine(x: np.ndarray, w: np.ndarray, b: np.ndarray, out: np.ndarray, tmp: n
             for o in range(m):
                 out[r, o] += t2[r, o] + b[o]
     else:
-        t1 = tmp[:m]
         for r in range(n):
-            np.dot(x[r], w, t1)
+            row = out[r]
             for o in range(m):
-                out[r, o] += t1[o] + b[o]
+                row[o] += b[o]
+            _matvec_acc(x[r], w, row)
+
+
+@numba.njit(inline="always", **_NJIT)
+def _copy(src: np.ndarray, dst: np.ndarray, lo: int, n: int) -> None:
+    """dst[lo:lo + n] = src[:n] by a loop (numba's slice assignment costs ~0.1 us of checks)."""
+    for o in range(n):
+        dst[lo + o] = src[o]
+
+
+@numba.njit(inline="always", **_NJIT)
+def _fill(dst: np.ndarray, lo: int, n: int, v: float) -> None:
+    """dst[lo:lo + n] = v by a loop."""
+    for o in range(n):
+        dst[lo + o] = v
 
 
 @numba.njit(**_NJIT)
@@ -129,7 +230,8 @@ def _block(taps: np.ndarray, w_g: np.ndarray, b_g: np.ndarray, acc: np.ndarray,
         np.dot(taps, w_g, acc[:n])
     else:
         for r in range(n):
-            np.dot(taps[r], w_g, acc[r])
+            _fill(acc[r], 0, acc.shape[1], 0.0)
+            _matvec_acc(taps[r], w_g, acc[r])
     _gates(acc[:n], b_g, z[:n])
 
 
@@ -138,12 +240,12 @@ def _head(zroot: np.ndarray, w_skip: np.ndarray, b_skip: np.ndarray, w_post: np.
           w_head: np.ndarray, b_head: np.ndarray, out: np.ndarray) -> None:
     """out = head(relu(post(relu(sum_k skip_k(zroot[k]))))); zroot (L, C), w_skip (L C, C) stacked, b_skip summed."""
     n_layers, c = zroot.shape
-    buf = np.empty(3 * c, np.float32)
-    s, p = buf[:c], buf[c:2 * c]
-    np.dot(zroot.reshape(n_layers * c), w_skip, s)
+    buf = np.zeros(2 * c, np.float32)
+    s, p = buf[:c], buf[c:]
+    _matvec_acc(zroot.reshape(n_layers * c), w_skip, s)
     for o in range(c):
         s[o] = max(s[o] + b_skip[o], np.float32(0.0))
-    np.dot(s, w_post, p)
+    _matvec_acc(s, w_post, p)
     for o in range(c):
         p[o] = max(p[o] + b_post[o], np.float32(0.0))
     for o in range(out.shape[0]):
@@ -162,30 +264,31 @@ def _views(wflat: np.ndarray, dims: np.ndarray) -> tuple:
     """
     cin, c, n_layers, n_out = dims[0], dims[1], dims[2], dims[3]
     n_res = max(n_layers - 1, 1)
-    shapes = ((cin, c), (1, c), (n_layers * 2 * c, 2 * c), (n_layers, 2 * c), (n_res * c, c), (n_res, c),
-              (n_layers * c, c), (1, c), (c, c), (1, c), (c, n_out), (1, n_out))
-    out = []
     o = 0
-    for r, k in shapes:
-        out.append(wflat[o:o + r * k].reshape(r, k))
-        o += r * k
-    w_in, b_in, w_g, b_g, w_res, b_res, w_skip, b_skip, w_post, b_post, w_head, b_head = out
-    return (w_in, b_in[0], w_g.reshape(n_layers, 2 * c, 2 * c), b_g, w_res.reshape(n_res, c, c), b_res, w_skip,
-            b_skip[0], w_post, b_post[0], w_head, b_head[0])
-
-
-@numba.njit(**_NJIT)
-def _input_conv(x: np.ndarray, w_in: np.ndarray, b_in: np.ndarray, out: np.ndarray) -> None:
-    """out (n, C) = x (n, C_in) @ w_in + b_in by loops (C_in is small: 6)."""
-    n, cin = x.shape
-    c = w_in.shape[1]
-    for r in range(n):
-        for o in range(c):
-            out[r, o] = b_in[o]
-        for i in range(cin):
-            a = x[r, i]
-            for o in range(c):
-                out[r, o] += a * w_in[i, o]
+    w_in = wflat[o:o + cin * c].reshape(cin, c)
+    o += cin * c
+    b_in = wflat[o:o + c]
+    o += c
+    w_g = wflat[o:o + n_layers * 4 * c * c].reshape(n_layers, 2 * c, 2 * c)
+    o += n_layers * 4 * c * c
+    b_g = wflat[o:o + n_layers * 2 * c].reshape(n_layers, 2 * c)
+    o += n_layers * 2 * c
+    w_res = wflat[o:o + n_res * c * c].reshape(n_res, c, c)
+    o += n_res * c * c
+    b_res = wflat[o:o + n_res * c].reshape(n_res, c)
+    o += n_res * c
+    w_skip = wflat[o:o + n_layers * c * c].reshape(n_layers * c, c)
+    o += n_layers * c * c
+    b_skip = wflat[o:o + c]
+    o += c
+    w_post = wflat[o:o + c * c].reshape(c, c)
+    o += c * c
+    b_post = wflat[o:o + c]
+    o += c
+    w_head = wflat[o:o + c * n_out].reshape(c, n_out)
+    o += c * n_out
+    b_head = wflat[o:o + n_out]
+    return w_in, b_in, w_g, b_g, w_res, b_res, w_skip, b_skip, w_post, b_post, w_head, b_head
 
 
 @numba.njit(**_NJIT)
@@ -203,7 +306,7 @@ def _window(x: np.ndarray, wflat: np.ndarray, dims: np.ndarray, out: np.ndarray)
     pad = max(n - t, 0)
     h = np.zeros((n, c), np.float32)
     tmp = np.empty(n * 2 * c, np.float32)
-    _input_conv(x[max(t - n, 0):], w_in, b_in, h[pad:])
+    _affine(np.ascontiguousarray(x[max(t - n, 0):]), w_in, b_in, h[pad:], tmp)
     acc = np.empty((n // 2, 2 * c), np.float32)
     z = np.empty((n // 2, c), np.float32)
     zroot = np.empty((n_layers, c), np.float32)
@@ -251,54 +354,65 @@ def _update(frames: np.ndarray, wflat: np.ndarray, ring: np.ndarray, ints: np.nd
     rows = stride
     for k in range(n_layers):
         rows = max(rows, dense_ptr[k + 1] - dense_ptr[k])
-    scratch = np.empty(rows * 7 * c + (n_layers + max(n_cross, 1)) * c, np.float32)
-    taps = scratch[:rows * 2 * c].reshape(rows, 2 * c)
-    acc = scratch[rows * 2 * c:rows * 4 * c].reshape(rows, 2 * c)
-    tmp = scratch[rows * 4 * c:rows * 6 * c]
-    z = scratch[rows * 6 * c:rows * 7 * c].reshape(rows, c)
-    zroot = scratch[rows * 7 * c:rows * 7 * c + n_layers * c].reshape(n_layers, c)
-    hc = scratch[rows * 7 * c + n_layers * c:].reshape(max(n_cross, 1), c)
-    zroot[:] = 0.0
-    _input_conv(frames, w_in, b_in, acc[:stride, :c])
+    scratch = np.empty(rows * 3 * c + (n_layers + max(n_cross, 1)) * c, np.float32)
+    acc = scratch[:rows * 2 * c].reshape(rows, 2 * c)
+    z = scratch[rows * 2 * c:rows * 3 * c].reshape(rows, c)
+    zroot = scratch[rows * 3 * c:rows * 3 * c + n_layers * c].reshape(n_layers, c)
+    hc = scratch[rows * 3 * c + n_layers * c:].reshape(max(n_cross, 1), c)
+    for k in range(n_layers):
+        _fill(zroot[k], 0, c, 0.0)
     for i in range(stride):
-        ring[0, (t - stride + 1 + i) & mask] = acc[i, :c]
+        slot = ring[0, (t - stride + 1 + i) & mask]
+        _copy(b_in, slot, 0, c)
+        _matvec_acc(frames[i], w_in, slot)
+    # Dense nodes: the taps are read in place from the rings, the gate product is the sum of the
+    # left-tap rows and the right-tap rows of w_g (no copies into a taps array).
     for k in range(1, n_layers + 1):
         a, b = dense_ptr[k - 1], dense_ptr[k]
         m = b - a
         if m == 0:
             continue
         d = 2 ** (k - 1)
+        wl, wr = w_g[k - 1, :c], w_g[k - 1, c:]
         for j in range(m):
             p = t - dense_off[a + j]
-            taps[j, :c] = ring[k - 1, (p - d) & mask]
-            taps[j, c:] = ring[k - 1, p & mask]
-        _block(taps[:m], w_g[k - 1], b_g[k - 1], acc, z)
+            _fill(acc[j], 0, 2 * c, 0.0)
+            _matvec_acc(ring[k - 1, (p - d) & mask], wl, acc[j])
+            _matvec_acc(ring[k - 1, p & mask], wr, acc[j])
+        _gates(acc[:m], b_g[k - 1], z[:m])
         for j in range(m):
             if dense_off[a + j] == 0:
-                zroot[k - 1] = z[j]
+                _copy(z[j], zroot[k - 1], 0, c)
         if k < n_layers:
             for j in range(m):
-                slot = ring[k, (t - dense_off[a + j]) & mask]
-                np.dot(z[j], w_res[k - 1], tmp[:c])
+                p = t - dense_off[a + j]
+                right = ring[k - 1, p & mask]
+                slot = ring[k, p & mask]
                 for o in range(c):
-                    slot[o] = taps[j, c + o] + tmp[o] + b_res[k - 1, o]
+                    slot[o] = right[o] + b_res[k - 1, o]
+                _matvec_acc(z[j], w_res[k - 1], slot)
+    # Crossing nodes of the newest window: taps from the rings, earlier crossing nodes or zeros.
     for i in range(n_cross):
         k = cross[i, 0]
+        _fill(acc[0], 0, 2 * c, 0.0)
+        right = hc[0]  # overwritten below: every crossing node's right tap is a ring value or a crossing node
         for side in range(2):
             src, idx = cross[i, 2 + 2 * side], cross[i, 3 + 2 * side]
-            lo = side * c
+            w_side = w_g[k - 1, side * c:(side + 1) * c]
             if src == 0:
-                taps[0, lo:lo + c] = 0.0
-            elif src == 1:
-                taps[0, lo:lo + c] = ring[k - 1, (t - idx) & mask]
-            else:
-                taps[0, lo:lo + c] = hc[idx]
-        _block(taps[:1], w_g[k - 1], b_g[k - 1], acc, z)
+                continue
+            tap = ring[k - 1, (t - idx) & mask] if src == 1 else hc[idx]
+            _matvec_acc(tap, w_side, acc[0])
+            if side == 1:
+                right = tap
+        _gates(acc[:1], b_g[k - 1], z[:1])
         if cross[i, 1] == 0:
-            zroot[k - 1] = z[0]
+            _copy(z[0], zroot[k - 1], 0, c)
         if k < n_layers:
-            hc[i] = taps[0, c:]
-            _affine(z[:1], w_res[k - 1], b_res[k - 1], hc[i:i + 1], tmp)
+            slot = hc[i]
+            for o in range(c):
+                slot[o] = right[o] + b_res[k - 1, o]
+            _matvec_acc(z[0], w_res[k - 1], slot)
     _head(zroot, w_skip, b_skip, w_post, b_post, w_head, b_head, out)
 
 
