@@ -67,3 +67,18 @@ def test_push_rejects_bad_frames() -> None:
         st.push(np.zeros((10, 6), np.float64))
     with pytest.raises(ValueError, match="stride"):
         LIONetCPU(_model(0)).stream(200, 0)
+
+
+def test_from_checkpoint(tmp_path) -> None:  # noqa: ANN001
+    from simgen.schema.errors import ConfigError
+    from train.models import build_model
+    from train.models.checkpoint import save_checkpoint
+
+    m = _model(4)
+    save_checkpoint(tmp_path / "l.pt", m, "lionet", {"filters": 32})
+    net, meta = LIONetCPU.from_checkpoint(str(tmp_path / "l.pt"))
+    x = np.random.default_rng(5).standard_normal((200, 6)).astype(np.float32)
+    np.testing.assert_allclose(net.window(x), _ref(m, x), rtol=0, atol=1e-5)
+    save_checkpoint(tmp_path / "i.pt", build_model("ionet", {}), "ionet", {})
+    with pytest.raises(ConfigError, match="not an L-IONet"):
+        LIONetCPU.from_checkpoint(str(tmp_path / "i.pt"))

@@ -205,7 +205,7 @@ def _affine(x: np.ndarray, w: np.ndarray, b: np.ndarray, out: np.ndarray, tmp: n
 
 @numba.njit(inline="always", **_NJIT)
 def _copy(src: np.ndarray, dst: np.ndarray, lo: int, n: int) -> None:
-    """dst[lo:lo + n] = src[:n] by a loop (numba's slice assignment costs ~0.1 us of checks)."""
+    """dst[lo:lo + n] = src[:n] by a loop (a few ns cheaper than numba's slice assignment per short row)."""
     for o in range(n):
         dst[lo + o] = src[o]
 
@@ -467,7 +467,23 @@ def stream_plan(layers: int, window: int, stride: int) -> StreamPlan:
 
 
 class LIONetCPU:
-    """A trained :class:`~train.models.lionet.LIONet` as float32 numpy weights for the kernels."""
+    """A trained :class:`~train.models.lionet.LIONet` as float32 numpy weights for the kernels.
+
+    Inputs are what the network sees: frames already in its input frame and normalised (the
+    checkpoint's ``normalizer``; see :meth:`from_checkpoint`).
+    """
+
+    @classmethod
+    def from_checkpoint(cls, path: str) -> tuple[LIONetCPU, dict]:
+        """(runtime, checkpoint metadata) of a ``python -m train fit`` checkpoint of an L-IONet."""
+        from simgen.schema.errors import ConfigError
+        from train.models.checkpoint import load_checkpoint
+        from train.models.lionet import LIONet
+
+        model, meta = load_checkpoint(path)
+        if not isinstance(model, LIONet):
+            raise ConfigError(f"{path}: model {meta.get('model_name')!r} is not an L-IONet; the CPU runtime runs L-IONets only")
+        return cls(model), meta
 
     def __init__(self, model) -> None:  # noqa: ANN001 (a LIONet; torch is only needed here)
         import torch
