@@ -83,6 +83,20 @@ def test_reads_back_as_oxiod_and_store(tmp_path):
     assert (tmp_path / "trolley" / "data1" / "syn" / "imu1.csv").read_text().count(",") == 15 * csv[0].frames
 
 
+def test_no_csv_writes_only_the_store(tmp_path):
+    """--no-csv: the store (same arrays as with the CSVs), no OxIOD-layout pairs."""
+    from train.data import load_sequences
+
+    base = [sys.executable, "-m", "simgen", "render", "--attachment", "pocket", "--duration", "6", "--seed", "2",
+            "--no-quicklook", "--quiet"]
+    for argv in (["--no-csv", "--out", str(tmp_path / "a")], ["--out", str(tmp_path / "b")]):
+        r = subprocess.run(base + argv, capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+    assert not list((tmp_path / "a").rglob("*.csv")) and list((tmp_path / "b").rglob("imu1.csv"))
+    a, b = load_sequences(tmp_path / "a" / "store"), load_sequences(tmp_path / "b" / "store")
+    np.testing.assert_array_equal(a[0].accel_mps2, b[0].accel_mps2)
+
+
 def test_first_index_shares_one_output(tmp_path):
     """Renders of two users into one --out with --first: distinct names, sequence i as in one render."""
     from train.data import load_sequences

@@ -38,6 +38,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="all sequences from one physical phone (its scale, cross-axis, g-sensitivity and "
                         "magnetisation errors drawn once), as a real recording campaign; default: a new phone each")
     p.add_argument("--no-quicklook", action="store_true", help="skip the quick-look PNGs")
+    p.add_argument("--no-csv", action="store_true",
+                   help="skip the OxIOD-layout imuK.csv/viK.csv pairs and write only the binary store (the training "
+                        "format; for large corpora: formatting the CSV text costs more than simulating the sequence)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(run=run)
 
@@ -64,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         for i in bar:
             seq = renderer.render(i)
-            write_sequence(seq, out, quicklook=not args.no_quicklook)
+            write_sequence(seq, out, oxiod=not args.no_csv, quicklook=not args.no_quicklook)
             minutes += seq.duration_s / 60.0
     finally:
         finish_store(out)
