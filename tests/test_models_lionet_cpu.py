@@ -59,6 +59,17 @@ def test_plan_counts_default() -> None:
     assert p.ring >= 210 and p.ring & (p.ring - 1) == 0
 
 
+def test_push_accepts_strided_frames() -> None:
+    """A non-contiguous view is copied before the kernels (they index by shape)."""
+    m = _model(6)
+    a, b = LIONetCPU(m).stream(200, 10), LIONetCPU(m).stream(200, 10)
+    x = np.random.default_rng(7).standard_normal((210, 12)).astype(np.float32)
+    for i in range(21):
+        ya = a.push(np.ascontiguousarray(x[10 * i:10 * i + 10, ::2])).copy()
+        yb = b.push(x[10 * i:10 * i + 10, ::2])
+    np.testing.assert_array_equal(ya, yb)
+
+
 def test_push_rejects_bad_frames() -> None:
     st = LIONetCPU(_model(0)).stream(200, 10)
     with pytest.raises(ValueError, match="float32 frames of shape"):

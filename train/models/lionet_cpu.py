@@ -10,8 +10,8 @@ register-blocked matrix-vector loop (``_matvec_acc``, 8-lane fused multiply-adds
 a numba intrinsic) for few rows, where sgemm and sgemv spend most of their time on call
 overhead (64 x 64: 0.15 us against sgemv's 0.25; 32 x 32: 0.04 against 0.11). The window gets
 the faster of the two at every level (``_GEMM_ROWS``, measured), the update reads its taps in
-place from the rings. Measured here (``python -m train bench``, README): update about 15 us,
-window about 80 us, against ONNX Runtime's 59 and 85.
+place from the rings. Measured here (``python -m train bench``, README): update 14.0 us, window
+87.2 us, against ONNX Runtime's 63 and 91 (fused window graph).
 
 * :class:`LIONetCPU` (``window(x)``): the binary tree of one (T, C_in) window, exactly as
   ``LIONet.forward`` (left zero padding to 2**layers frames; tree positions before the window
@@ -113,6 +113,8 @@ def _make_matvec_block(chunks: int):  # noqa: ANN202 (returns a numba intrinsic)
     """
     @intrinsic
     def matvec_block(typingctx, x, w, y, c0):  # noqa: ANN001, ANN202
+        if any(getattr(a, "layout", None) != "C" for a in (x, w, y)):
+            return None  # it indexes by shape, not strides: C-contiguous arrays only (a typing error otherwise)
         sig = types.void(x, w, y, types.intp)
 
         def codegen(context, builder, signature, args):  # noqa: ANN001, ANN202
@@ -248,16 +250,13 @@ def _head(zroot: np.ndarray, w_skip: np.ndarray, b_skip: np.ndarray, w_post: np.
     _matvec_acc(s, w_post, p)
     for o in range(c):
         p[o] = max(p[o] + b_post[o], np.float32(0.0))
-    for o in range(out.shape[0]):
-        out[o] = b_head[o]
-    for i in range(c):
-        for o in range(out.shape[0]):
-            out[o] += p[i] * w_head[i, o]
+    _copy(b_head, out, 0, out.shape[0])
+    _matvec_acc(p, w_head, out)
 
 
 @numba.njit(**_NJIT)
 def _views(wflat: np.ndarray, dims: np.ndarray) -> tuple:
-    """The weight arrays as views of the flat float32 buffer (layout: :meth:`LIONetCPU.pack`).
+    """The weight arrays as views of the flat float32 buffer (layout: :class:`LIONetCPU`).
 
     dims: (C_in, C, L, out_dim). One flat buffer instead of 12 arrays: a Python-to-numba call
     costs about 0.1 us per array argument.
@@ -488,40 +487,34 @@ class LIONetCPU:
     def __init__(self, model) -> None:  # noqa: ANN001 (a LIONet; torch is only needed here)
         import torch
 
-        with torch.no_grad():
-            def f32(t: torch.Tensor) -> np.ndarray:
-                return np.ascontiguousarray(t.detach().cpu().numpy(), dtype=np.float32)
+        def f32(t: torch.Tensor) -> np.ndarray:
+            return np.ascontiguousarray(t.detach().cpu().numpy(), dtype=np.float32)
 
-            c = model.config.filters
-            self.config = model.config
-            self.w_in = f32(model.inp.weight[:, :, 0].t())
-            self.b_in = f32(model.inp.bias)
-            # (L, 2C in: left then right taps, 2C out: filter then gate)
-            self.w_g = np.stack([f32(torch.cat([b.conv.weight[:, :, 0], b.conv.weight[:, :, 1]], dim=1).t())
-                                 for b in model.blocks])
-            self.b_g = np.stack([f32(b.conv.bias) for b in model.blocks])
-            res = [b for b in model.blocks if not b.last]
-            self.w_res = np.stack([f32(b.out.weight[:c, :, 0].t()) for b in res] or [np.zeros((c, c), np.float32)])
-            self.b_res = np.stack([f32(b.out.bias[:c]) for b in res] or [np.zeros(c, np.float32)])
-            # The skip sum over blocks as one product: (L C, C) stacked weights, summed biases.
-            self.w_skip = np.concatenate([f32(b.out.weight[-c:, :, 0].t()) for b in model.blocks])
-            self.b_skip = f32(sum(b.out.bias[-c:] for b in model.blocks))
-            self.w_post, self.b_post = f32(model.post.weight.t()), f32(model.post.bias)
-            self.w_head, self.b_head = f32(model.head.weight.t()), f32(model.head.bias)
-
-        c = self.config
-        self.dims = np.array([c.in_channels, c.filters, c.layers, c.out_dim], np.int64)
-        self.wflat = self.pack()
-
-    def pack(self) -> np.ndarray:
-        """All weights in one contiguous float32 buffer, in the order ``_views`` reads them."""
-        parts = (self.w_in, self.b_in, self.w_g, self.b_g, self.w_res, self.b_res, self.w_skip, self.b_skip,
-                 self.w_post, self.b_post, self.w_head, self.b_head)
-        return np.ascontiguousarray(np.concatenate([p.ravel() for p in parts]), dtype=np.float32)
+        cfg = self.config = model.config
+        c = cfg.filters
+        res = [b for b in model.blocks if not b.last]
+        with torch.no_grad():  # in the order ``_views`` reads them
+            parts = [
+                f32(model.inp.weight[:, :, 0].t()), f32(model.inp.bias),
+                # (L, 2C in: left then right taps, 2C out: filter then gate)
+                np.stack([f32(torch.cat([b.conv.weight[:, :, 0], b.conv.weight[:, :, 1]], dim=1).t()) for b in model.blocks]),
+                np.stack([f32(b.conv.bias) for b in model.blocks]),
+                np.stack([f32(b.out.weight[:c, :, 0].t()) for b in res] or [np.zeros((c, c), np.float32)]),
+                np.stack([f32(b.out.bias[:c]) for b in res] or [np.zeros(c, np.float32)]),
+                # the skip sum over blocks as one product: (L C, C) stacked weights, summed biases
+                np.concatenate([f32(b.out.weight[-c:, :, 0].t()) for b in model.blocks]),
+                f32(sum(b.out.bias[-c:] for b in model.blocks)),
+                f32(model.post.weight.t()), f32(model.post.bias), f32(model.head.weight.t()), f32(model.head.bias),
+            ]
+        #: All weights in one contiguous float32 buffer (one kernel argument instead of twelve).
+        self.wflat = np.ascontiguousarray(np.concatenate([p.ravel() for p in parts]), dtype=np.float32)
+        self.dims = np.array([cfg.in_channels, c, cfg.layers, cfg.out_dim], np.int64)
 
     def window(self, x: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
         """(T, C_in) float32 window -> (out_dim,) output, as ``LIONet.forward`` on one window."""
         out = np.empty(self.config.out_dim, np.float32) if out is None else out
+        if out.shape != (self.config.out_dim,) or out.dtype != np.float32 or not out.flags.c_contiguous:
+            raise ValueError(f"out must be a contiguous float32 array of shape ({self.config.out_dim},)")
         _window(np.ascontiguousarray(x, dtype=np.float32), self.wflat, self.dims, out)
         return out
 
@@ -558,5 +551,7 @@ class LIONetCPUStream:
         if frames.shape != (self.stride, self.net.config.in_channels) or frames.dtype != np.float32:
             raise ValueError(f"push expects float32 frames of shape ({self.stride}, {self.net.config.in_channels}), "
                              f"got {frames.dtype} {frames.shape}")
+        if not frames.flags.c_contiguous:
+            frames = np.ascontiguousarray(frames)
         _update(frames, self.net.wflat, self.ring, self.ints, self.out)
         return self.out
